@@ -17,6 +17,12 @@ constexpr ParameterInfo kParameters[] = {
     {DispersedParameter::kTSepS, "t_sep_s"},    {DispersedParameter::kTActS, "t_act_s"},
     {DispersedParameter::kStrokeM, "stroke_m"}, {DispersedParameter::kFkN, "f_k_n"},
     {DispersedParameter::kFMaxN, "f_max_n"},
+    {DispersedParameter::kAttitudeDeg, "attitude_deg"},
+    {DispersedParameter::kRateBodyDps, "rate_body_dps"},
+    {DispersedParameter::kAocsNaturalFrequencyRadps, "aocs_natural_frequency_radps"},
+    {DispersedParameter::kAocsDampingRatio, "aocs_damping_ratio"},
+    {DispersedParameter::kAocsRateTimeConstantS, "aocs_rate_time_constant_s"},
+    {DispersedParameter::kAocsTorqueLimitNm, "aocs_torque_limit_nm"},
 };
 
 constexpr const char* kMoiAxes[] = {"xx", "yy", "zz"};
@@ -37,6 +43,25 @@ const PayloadSpec* separating_payload(const Scenario& sc, int body) {
   if (body == 0) return nullptr;
   const PayloadSpec& p = sc.payloads[static_cast<size_t>(body - 1)];
   return p.attachment ? &p : nullptr;
+}
+
+// a body with an initial state of its own: the upper stage, a payload free from the start
+bool has_initial_state(const Scenario& sc, int body) {
+  return body == 0 || sc.payloads[static_cast<size_t>(body - 1)].free_initial.has_value();
+}
+
+// the initial orientation (body -> its frame) and rate (rad/s) of such a body
+Quat& initial_quat(Scenario& sc, int body) {
+  return body == 0 ? sc.upper_stage.initial_quat_body_to_frame
+                   : sc.payloads[static_cast<size_t>(body - 1)].free_initial->quat_body_to_lvlh;
+}
+Vec3& initial_rate(Scenario& sc, int body) {
+  return body == 0 ? sc.upper_stage.initial_rate_body_radps
+                   : sc.payloads[static_cast<size_t>(body - 1)].free_initial->rate_body_radps;
+}
+const Vec3& initial_rate(const Scenario& sc, int body) {
+  return body == 0 ? sc.upper_stage.initial_rate_body_radps
+                   : sc.payloads[static_cast<size_t>(body - 1)].free_initial->rate_body_radps;
 }
 
 bool actuator_applies(DispersedParameter p, const ActuatorSpec& a) {
@@ -114,6 +139,20 @@ std::vector<std::string> dispersion_value_names(const Scenario& sc, const Disper
       break;
     case DispersedParameter::kCogBodyM:
       for (const char* a : kCogAxes) names.push_back(base + "." + a);
+      break;
+    case DispersedParameter::kAttitudeDeg:
+    case DispersedParameter::kRateBodyDps:
+      if (has_initial_state(sc, body))
+        for (const char* a : kCogAxes) names.push_back(base + "." + a);
+      break;
+    case DispersedParameter::kAocsNaturalFrequencyRadps:
+    case DispersedParameter::kAocsDampingRatio:
+    case DispersedParameter::kAocsRateTimeConstantS:
+      if (body == 0 && sc.aocs.enabled) names.push_back(base);
+      break;
+    case DispersedParameter::kAocsTorqueLimitNm:
+      if (body == 0 && sc.aocs.enabled)
+        for (const char* a : kCogAxes) names.push_back(base + "." + a);
       break;
     case DispersedParameter::kTSepS:
     case DispersedParameter::kTActS:
@@ -262,6 +301,55 @@ std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t ca
           for (int c = 0; c < 3; ++c) {
             mp.cog_body_m[c] += sigma_of(nominal.mass.cog_body_m[c]) * rng.truncated_normal(k);
             record(static_cast<size_t>(c), mp.cog_body_m[c]);
+          }
+          break;
+        }
+        case DispersedParameter::kAttitudeDeg: {
+          // a rotation vector of three normals (body axes), turned after the nominal attitude
+          Vec3 rot_deg;
+          for (int c = 0; c < 3; ++c) {
+            rot_deg[c] = e.sigma * rng.truncated_normal(k);
+            record(static_cast<size_t>(c), rot_deg[c]);
+          }
+          const Vec3 rot = rot_deg * kDegToRad;
+          Quat& q = initial_quat(*d, b);
+          if (rot.norm() > 0.0) q = (q * Quat(Eigen::AngleAxisd(rot.norm(), rot.normalized()))).normalized();
+          break;
+        }
+        case DispersedParameter::kRateBodyDps: {
+          Vec3& w = initial_rate(*d, b);
+          const Vec3& w0 = initial_rate(sc, b);
+          for (int c = 0; c < 3; ++c) {
+            const double dps = w[c] / kDegToRad + sigma_of(w0[c] / kDegToRad) * rng.truncated_normal(k);
+            w[c] = dps * kDegToRad;
+            record(static_cast<size_t>(c), dps);
+          }
+          break;
+        }
+        case DispersedParameter::kAocsNaturalFrequencyRadps:
+        case DispersedParameter::kAocsDampingRatio:
+        case DispersedParameter::kAocsRateTimeConstantS: {
+          AocsSpec& a = d->aocs;
+          const AocsSpec& a0 = sc.aocs;
+          double& v = e.parameter == DispersedParameter::kAocsNaturalFrequencyRadps
+                          ? a.natural_frequency_radps
+                          : e.parameter == DispersedParameter::kAocsDampingRatio ? a.damping_ratio
+                                                                                 : a.rate_time_constant_s;
+          const double v0 = e.parameter == DispersedParameter::kAocsNaturalFrequencyRadps
+                                ? a0.natural_frequency_radps
+                                : e.parameter == DispersedParameter::kAocsDampingRatio
+                                      ? a0.damping_ratio
+                                      : a0.rate_time_constant_s;
+          v = draw_scalar(rng, v, sigma_of(v0), k, [](double x) { return x > 0.0; }, out, names[0]);
+          record(0, v);
+          break;
+        }
+        case DispersedParameter::kAocsTorqueLimitNm: {
+          Vec3& lim = d->aocs.torque_limit_nm;
+          for (int c = 0; c < 3; ++c) {
+            lim[c] = draw_scalar(rng, lim[c], sigma_of(sc.aocs.torque_limit_nm[c]), k,
+                                 [](double x) { return x > 0.0; }, out, names[static_cast<size_t>(c)]);
+            record(static_cast<size_t>(c), lim[c]);
           }
           break;
         }

@@ -28,6 +28,19 @@ enum class DispersedParameter {
   kFkN,
   /// Peak force F_max of a cosine actuator, N.
   kFMaxN,
+  /// Initial attitude: a small rotation vector in the body axes (x, y, z), deg, applied after
+  /// the nominal orientation (q = q_nominal * exp(rotation)). Upper stage and free payloads.
+  kAttitudeDeg,
+  /// Initial body rate (x, y, z), deg/s. Upper stage and free payloads.
+  kRateBodyDps,
+  /// AOCS gains of the upper stage: natural frequency of the attitude hold loop, rad/s ...
+  kAocsNaturalFrequencyRadps,
+  /// ... its damping ratio ...
+  kAocsDampingRatio,
+  /// ... the time constant of the rate loop, s ...
+  kAocsRateTimeConstantS,
+  /// ... and the torque limit per body axis (x, y, z), N m.
+  kAocsTorqueLimitNm,
 };
 
 /// One line of the dispersions section.

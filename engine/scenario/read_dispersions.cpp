@@ -37,6 +37,11 @@ void read_dispersions(JsonObject& top, Scenario& sc) {
     if (!o.check_non_negative("sigma", sigma) || !sigma) ok = false;
     e.sigma = sigma.value_or(0.0);
     e.relative = o.boolean("relative", false).value_or(false);
+    if (e.relative && e.parameter == DispersedParameter::kAttitudeDeg && param &&
+        *param == "attitude_deg") {
+      o.error("relative", "attitude_deg has no nominal to be relative to: give sigma in deg");
+      ok = false;
+    }
     const auto k = o.number("truncate_sigma", false);
     if (!o.check_positive("truncate_sigma", k)) ok = false;
     e.truncate_sigma = k.value_or(0.0);
@@ -62,7 +67,9 @@ void read_dispersions(JsonObject& top, Scenario& sc) {
       o.error("parameter", std::string("\"") + dispersed_parameter_name(e.parameter) +
                                "\" applies to none of the bodies \"" + e.target +
                                "\" matches (t_sep_s, t_act_s: attached payloads; stroke_m, "
-                               "f_k_n: stroke actuators; f_max_n: cosine actuators)");
+                               "f_k_n: stroke actuators; f_max_n: cosine actuators; attitude_deg, "
+                               "rate_body_dps: the upper stage and payloads free from the start; "
+                               "aocs_*: the upper stage when the scenario has an AOCS)");
       continue;
     }
     sc.dispersions.entries.push_back(e);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "mc/mc_scenarios.hpp"
 #include "scenario/load_scenario.hpp"
@@ -317,4 +318,175 @@ TEST_CASE("dispersions reach the simulation") {
     CHECK(std::abs(v_disp - v_nom) > 0.02);
     CHECK(dv == doctest::Approx(v_disp - v_nom).epsilon(0.05));
   }
+}
+
+namespace {
+
+// the small campaign scenario with an AOCS, a payload free from the start, and dispersions
+std::string with_aocs_and_free_payload(const std::string& dispersions, const std::string& aocs) {
+  nlohmann::json j = nlohmann::json::parse(test::small_campaign_scenario_json(""));
+  j["upper_stage"]["initial"]["attitude"] = {{"frame", "lvlh"},
+                                             {"quat_body_to_frame_wxyz", {0.9, 0.3, -0.3, 0.1}}};
+  j["aocs"] = nlohmann::json::parse(aocs);
+  j["payloads"].push_back(nlohmann::json::parse(R"({
+    "name": "free_c", "mass_kg": 5, "moi_kgm2": [0.1, 0.12, 0.08],
+    "shapes": [{"type": "box", "size_m": [0.2, 0.2, 0.2]}],
+    "initial_lvlh": {"pos_m": [0, 30, 0], "quat_body_to_lvlh_wxyz": [0.8, 0.6, 0, 0],
+                     "rate_body_dps": [1, -2, 0.5]}})"));
+  if (!dispersions.empty()) j["dispersions"] = nlohmann::json::parse(dispersions);
+  return j.dump();
+}
+
+std::shared_ptr<const Scenario> load_text_ok(const std::string& text) {
+  const LoadResult r = load_scenario_text(text);
+  for (const Diagnostic& d : r.errors) MESSAGE(format_diagnostic(d));
+  REQUIRE(r.ok());
+  return r.scenario;
+}
+
+constexpr const char* kDetumbleAocs = R"({
+  "controller": {"rate_time_constant_s": 40, "torque_limit_nm": [50, 50, 0.01]},
+  "attitude": [{"t_s": 0, "mode": "detumble"}]})";
+
+// the rotation vector (deg, body axes) taking orientation a to orientation b: b = a exp(rot)
+Vec3 rotation_deg(const Quat& a, const Quat& b) {
+  const Eigen::AngleAxisd aa(a.conjugate() * b);
+  return aa.axis() * aa.angle() / kDegToRad;
+}
+
+}  // namespace
+
+TEST_CASE("dispersions: initial attitude and rates reach the simulation") {
+  const std::string disp = R"([
+    {"target": "*", "parameter": "attitude_deg", "sigma": 2.0, "truncate_sigma": 3},
+    {"target": "*", "parameter": "rate_body_dps", "sigma": 0.3}])";
+  const auto sc = load_text_ok(with_aocs_and_free_payload(disp, kDetumbleAocs));
+  DrawRecord r;
+  const auto d = apply_dispersions(*sc, 31, 2, r);
+  // the parameters apply to the upper stage and the free payload only
+  CHECK(r.values.size() == 12);
+  for (const auto& [n, v] : r.values) CHECK(n.rfind("sat_a", 0) != 0);
+  Simulation nominal(sc), sim(d);
+  const char* ax[] = {"x", "y", "z"};
+  for (const std::string n : {"upper_stage", "free_c"}) {
+    const int b = sim.body_index(n);
+    const BodyStateEci s0 = nominal.body_state_eci(b), s = sim.body_state_eci(b);
+    const Vec3 rot = rotation_deg(s0.quat_body_to_eci, s.quat_body_to_eci);
+    for (int c = 0; c < 3; ++c) {
+      const double drawn = value_of(r, n + ".attitude_deg." + ax[c]);
+      CHECK(std::abs(drawn) > 1e-3);
+      CHECK(rot[c] == doctest::Approx(drawn).epsilon(1e-9));
+      const double rate = value_of(r, n + ".rate_body_dps." + ax[c]);
+      CHECK(s.rate_body_radps[c] / kDegToRad == doctest::Approx(rate).epsilon(1e-12));
+      CHECK(std::abs(rate - s0.rate_body_radps[c] / kDegToRad) > 1e-4);
+    }
+  }
+  // relative has no meaning for a rotation
+  const auto errs = load_scenario_text(with_aocs_and_free_payload(
+      R"([{"target": "*", "parameter": "attitude_deg", "sigma": 0.1, "relative": true}])",
+      kDetumbleAocs)).errors;
+  CHECK(has_error(errs, "/dispersions/0/relative", "no nominal"));
+  // AOCS gains need an AOCS
+  CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "aocs_damping_ratio", "sigma": 0.1}])"),
+                  "/dispersions/0/parameter", "applies to none"));
+}
+
+TEST_CASE("dispersions: AOCS gains reach the simulation's controller") {
+  // the controller's torque over the first step, from the live simulation, equals the control
+  // law with the drawn gains (and not with the nominal ones)
+  auto first_torque = [](const Simulation& s, const AocsSpec& aocs, const BodyStateEci& st) {
+    const SensedState sensed{st.quat_body_to_eci, st.rate_body_radps, st.pos_eci_m, st.vel_eci_mps};
+    return attitude_torque_nm(aocs, aocs.attitude.front(), sensed, s.body_mass(0).inertia_cog_kgm2,
+                              s.time_s());
+  };
+  // a scenario without attached payloads: the controlled composite is the upper stage alone
+  auto stage_only = [](const std::string& aocs, const std::string& disp) {
+    nlohmann::json j = nlohmann::json::parse(with_aocs_and_free_payload(disp, aocs));
+    j["payloads"].erase(0);
+    j["payloads"].erase(0);
+    return j.dump();
+  };
+  SUBCASE("detumble: rate time constant and torque limit") {
+    const auto sc = load_text_ok(stage_only(kDetumbleAocs, R"([
+      {"target": "upper_stage", "parameter": "aocs_rate_time_constant_s", "sigma": 0.2, "relative": true},
+      {"target": "upper_stage", "parameter": "aocs_torque_limit_nm", "sigma": 0.1, "relative": true}])"));
+    DrawRecord r;
+    const auto d = apply_dispersions(*sc, 5, 1, r);
+    Simulation sim(d);
+    const BodyStateEci st = sim.body_state_eci(0);
+    sim.step();
+    const Vec3 tq = sim.aocs_torque_body_nm();
+    const double tau = value_of(r, "upper_stage.aocs_rate_time_constant_s");
+    const double lim_z = value_of(r, "upper_stage.aocs_torque_limit_nm.z");
+    CHECK(std::abs(tau - 40.0) > 0.1);
+    CHECK(std::abs(lim_z - 0.01) > 1e-5);
+    // z saturates at the drawn limit
+    CHECK(std::abs(tq.z()) == doctest::Approx(lim_z).epsilon(1e-12));
+    AocsSpec drawn = sc->aocs;
+    drawn.rate_time_constant_s = tau;
+    drawn.torque_limit_nm = Vec3(value_of(r, "upper_stage.aocs_torque_limit_nm.x"),
+                                 value_of(r, "upper_stage.aocs_torque_limit_nm.y"), lim_z);
+    const Vec3 expect = first_torque(sim, drawn, st);
+    const Vec3 nominal = first_torque(sim, sc->aocs, st);
+    for (int c = 0; c < 3; ++c) CHECK(tq[c] == doctest::Approx(expect[c]).epsilon(1e-12));
+    CHECK((tq - nominal).norm() > 1e-3 * tq.norm());
+  }
+  SUBCASE("eci_hold: natural frequency and damping ratio") {
+    const auto sc = load_text_ok(stage_only(R"({
+      "controller": {"natural_frequency_radps": 0.05, "damping_ratio": 0.8},
+      "attitude": [{"t_s": 0, "mode": "eci_hold", "quat_body_to_eci_wxyz": [1, 0, 0, 0]}]})",
+                                            R"([
+      {"target": "upper_stage", "parameter": "aocs_natural_frequency_radps", "sigma": 0.1, "relative": true},
+      {"target": "upper_stage", "parameter": "aocs_damping_ratio", "sigma": 0.1, "relative": true}])"));
+    DrawRecord r;
+    const auto d = apply_dispersions(*sc, 6, 0, r);
+    Simulation sim(d);
+    const BodyStateEci st = sim.body_state_eci(0);
+    sim.step();
+    const Vec3 tq = sim.aocs_torque_body_nm();
+    AocsSpec drawn = sc->aocs;
+    drawn.natural_frequency_radps = value_of(r, "upper_stage.aocs_natural_frequency_radps");
+    drawn.damping_ratio = value_of(r, "upper_stage.aocs_damping_ratio");
+    const Vec3 expect = first_torque(sim, drawn, st);
+    for (int c = 0; c < 3; ++c) CHECK(tq[c] == doctest::Approx(expect[c]).epsilon(1e-12));
+    // each gain matters: the law with either one nominal gives another torque
+    AocsSpec wn_nominal = drawn, zeta_nominal = drawn;
+    wn_nominal.natural_frequency_radps = 0.05;
+    zeta_nominal.damping_ratio = 0.8;
+    CHECK((tq - first_torque(sim, wn_nominal, st)).norm() > 1e-3 * tq.norm());
+    CHECK((tq - first_torque(sim, zeta_nominal, st)).norm() > 1e-3 * tq.norm());
+  }
+}
+
+TEST_CASE("dispersions: statistics of attitude, rate and AOCS gain draws") {
+  const auto sc = load_text_ok(with_aocs_and_free_payload(R"([
+    {"target": "upper_stage", "parameter": "attitude_deg", "sigma": 1.5},
+    {"target": "free_c", "parameter": "rate_body_dps", "sigma": 0.2},
+    {"target": "upper_stage", "parameter": "aocs_rate_time_constant_s", "sigma": 0.1, "relative": true},
+    {"target": "upper_stage", "parameter": "aocs_torque_limit_nm", "sigma": 5, "truncate_sigma": 2}])",
+                                                           kDetumbleAocs));
+  constexpr int n = 10000;
+  std::vector<double> rot_y, rate_x, tau, lim_x;
+  for (int i = 0; i < n; ++i) {
+    DrawRecord r;
+    const auto d = apply_dispersions(*sc, 2027, i, r);
+    rot_y.push_back(rotation_deg(sc->upper_stage.initial_quat_body_to_frame,
+                                 d->upper_stage.initial_quat_body_to_frame).y());
+    rate_x.push_back(d->payloads[2].free_initial->rate_body_radps.x() / kDegToRad);
+    tau.push_back(d->aocs.rate_time_constant_s);
+    lim_x.push_back(d->aocs.torque_limit_nm.x());
+  }
+  const double sn = std::sqrt(double(n));
+  const Moments a = moments(rot_y), w = moments(rate_x), t = moments(tau), l = moments(lim_x);
+  CHECK(std::abs(a.mean) < 3.0 * 1.5 / sn);
+  CHECK(a.sigma == doctest::Approx(1.5).epsilon(0.03));
+  CHECK(std::abs(w.mean - 1.0) < 3.0 * 0.2 / sn);
+  CHECK(w.sigma == doctest::Approx(0.2).epsilon(0.03));
+  CHECK(std::abs(t.mean - 40.0) < 3.0 * 4.0 / sn);
+  CHECK(t.sigma == doctest::Approx(4.0).epsilon(0.03));
+  // truncated at 2 sigma: sigma_t = sigma sqrt(1 - 2 k phi(k) / (2 Phi(k) - 1)) = 0.87962 sigma
+  double worst = 0.0;
+  for (double v : lim_x) worst = std::max(worst, std::abs(v - 50.0));
+  CHECK(worst <= 2.0 * 5.0);
+  CHECK(l.sigma == doctest::Approx(5.0 * 0.87962).epsilon(0.03));
 }
