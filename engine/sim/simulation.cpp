@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/frames.hpp"
@@ -175,7 +176,8 @@ void Simulation::assemble() {
   aocs_torque_body_nm_.setZero();
   thrust_eci_n_.setZero();
   noise_rng_.seed(sc.aocs.noise_seed);
-  if (sc.aocs.enabled) {
+  // (in host-driven mode the host flies the upper stage: its AOCS timeline is not run)
+  if (sc.aocs.enabled && !host_driven_) {
     for (size_t i = 0; i < sc.aocs.attitude.size(); ++i)
       schedule(sc.aocs.attitude[i].t_s, ActionKind::kAttitudeCommand, 0, static_cast<int>(i));
     for (size_t i = 0; i < sc.aocs.orbit.size(); ++i)
@@ -184,6 +186,113 @@ void Simulation::assemble() {
   check_state(0.0);
   run_due_actions();
   finish_separations();
+  host_ = HostSegment{};
+  host_.s0 = host_.s1 = body_state_eci(0);
+}
+
+// --- host-driven mode ----------------------------------------------------------------------
+
+void Simulation::set_host_driven(bool on) {
+  if (steps_ > 0 || t_s_ != 0.0)
+    throw std::logic_error("host-driven mode is set at t = 0, before the first step");
+  host_driven_ = on;
+  assemble();
+}
+
+void Simulation::prescribe_upper_stage(double t_s, const BodyStateEci& s) {
+  if (!host_driven_) throw std::logic_error("the simulation is not in host-driven mode");
+  if (!std::isfinite(t_s) || !s.pos_eci_m.allFinite() || !s.vel_eci_mps.allFinite() ||
+      !s.quat_body_to_eci.coeffs().allFinite() || !s.rate_body_radps.allFinite())
+    throw std::invalid_argument("the upper stage's state is not finite");
+  const double qn = s.quat_body_to_eci.norm();
+  if (std::abs(qn - 1.0) > 1e-6)
+    throw std::invalid_argument("the quaternion is not a unit quaternion (norm " + fmt(qn, 12) +
+                                ", must be 1 within 1e-6)");
+  if (t_s < t_s_)
+    throw std::invalid_argument("t_s = " + fmt(t_s, 12) + " s is before the current time " +
+                                fmt(t_s_, 12) + " s");
+  host_.t0_s = t_s_;
+  host_.s0 = body_state_eci(0);
+  host_.t1_s = t_s;
+  host_.s1 = s;
+  host_.s1.quat_body_to_eci.normalize();
+  if (t_s == t_s_) {
+    // a jump: the upper stage (and what rides on it) is put there now
+    set_upper_stage_from_host(t_s_);
+    host_.s0 = host_.s1;
+    host_.theta_rad.setZero();
+    check_state(t_s_);
+    return;
+  }
+  const Eigen::AngleAxisd aa(host_.s0.quat_body_to_eci.conjugate() * host_.s1.quat_body_to_eci);
+  host_.theta_rad = aa.angle() * aa.axis();
+}
+
+BodyStateEci Simulation::host_state_at(double t_s) const {
+  const HostSegment& g = host_;
+  if (t_s >= g.t1_s || !(g.t1_s > g.t0_s)) return g.s1;
+  if (t_s <= g.t0_s) return g.s0;
+  // cubic Hermite through both ends and their derivatives, about the start (exact offsets)
+  const double h = g.t1_s - g.t0_s, u = (t_s - g.t0_s) / h;
+  const double u2 = u * u, u3 = u2 * u;
+  const double h10 = u3 - 2.0 * u2 + u, h01 = -2.0 * u3 + 3.0 * u2, h11 = u3 - u2;
+  const double d10 = 3.0 * u2 - 4.0 * u + 1.0, d01 = -6.0 * u2 + 6.0 * u, d11 = 3.0 * u2 - 2.0 * u;
+  const Vec3 dp = g.s1.pos_eci_m - g.s0.pos_eci_m;
+  BodyStateEci s;
+  s.pos_eci_m = g.s0.pos_eci_m + (h10 * h) * g.s0.vel_eci_mps + h01 * dp + (h11 * h) * g.s1.vel_eci_mps;
+  s.vel_eci_mps = d10 * g.s0.vel_eci_mps + (d01 / h) * dp + d11 * g.s1.vel_eci_mps;
+  // attitude q0 exp(theta(u)): theta a cubic Hermite of the rotation vector (axes of q0) with
+  // theta' = the rates at both ends (exact for a constant spin about a fixed axis)
+  const Vec3 w0 = g.s0.rate_body_radps;
+  const Vec3 w1 = (g.s0.quat_body_to_eci.conjugate() * g.s1.quat_body_to_eci) * g.s1.rate_body_radps;
+  const Vec3 th = (h10 * h) * w0 + h01 * g.theta_rad + (h11 * h) * w1;
+  const Vec3 th_dot = d10 * w0 + (d01 / h) * g.theta_rad + d11 * w1;
+  const Quat dq = th.norm() > 0.0 ? Quat(Eigen::AngleAxisd(th.norm(), th.normalized())) : Quat::Identity();
+  s.quat_body_to_eci = (g.s0.quat_body_to_eci * dq).normalized();
+  s.rate_body_radps = dq.conjugate() * th_dot;
+  return s;
+}
+
+void Simulation::set_upper_stage_from_host(double t_s) {
+  // the upper composite's group state from the upper stage's own CoG state (the group frame is
+  // the upper stage's body frame), relative to the reference point (already at t_s)
+  const BodyStateEci st = host_state_at(t_s);
+  Group& g = groups_[0];
+  const CartesianState ref = ref_.state();
+  const Vec3 arm = st.quat_body_to_eci * (g.mass.cog_body_m - bodies_[0].own_mass.cog_body_m);
+  const Vec3 w_eci = st.quat_body_to_eci * st.rate_body_radps;
+  g.state.pos_m = (st.pos_eci_m - ref.pos_m) + arm;
+  g.state.vel_mps = (st.vel_eci_mps - ref.vel_mps) + w_eci.cross(arm);
+  g.state.quat_body_to_eci = st.quat_body_to_eci;
+  g.state.rate_body_radps = st.rate_body_radps;
+  if (g.ode_body) {
+    const Vec3& p = g.state.pos_m;
+    const Vec3& v = g.state.vel_mps;
+    const Quat& q = g.state.quat_body_to_eci;
+    const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+    dBodySetPosition(g.ode_body, p.x(), p.y(), p.z());
+    dBodySetQuaternion(g.ode_body, dq);
+    dBodySetLinearVel(g.ode_body, v.x(), v.y(), v.z());
+    dBodySetAngularVel(g.ode_body, w_eci.x(), w_eci.y(), w_eci.z());
+  }
+}
+
+void Simulation::prepare_kinematic_stage(double t0_s, double t1_s) {
+  // over the ODE step the kinematic upper stage moves on the chord from its state at t0 to
+  // the prescribed one at t1 (ODE moves a kinematic body with its velocities); the joints and
+  // springs see that motion and cannot change it
+  Group& g = groups_[0];
+  if (!g.ode_body) return;
+  const double h = t1_s - t0_s;
+  const BodyStateEci st = host_state_at(t1_s);
+  const CartesianState ref = ref_.state();
+  const Vec3 arm = st.quat_body_to_eci * (g.mass.cog_body_m - bodies_[0].own_mass.cog_body_m);
+  const Vec3 pos1 = (st.pos_eci_m - ref.pos_m) + arm;
+  const Vec3 v = (pos1 - g.state.pos_m) / h;
+  const Eigen::AngleAxisd aa(st.quat_body_to_eci * g.state.quat_body_to_eci.conjugate());
+  const Vec3 w = aa.angle() * aa.axis() / h;
+  dBodySetLinearVel(g.ode_body, v.x(), v.y(), v.z());
+  dBodySetAngularVel(g.ode_body, w.x(), w.y(), w.z());
 }
 
 // --- queries -------------------------------------------------------------------------------
@@ -309,12 +418,18 @@ void Simulation::add_host_load(int b, const Vec3& force_eci_n, const Vec3& torqu
 void Simulation::step() { step_with_limit(scenario_->sim.t_end_s); }
 
 void Simulation::advance_to(double t_s) {
-  const double target = std::min(t_s, scenario_->sim.t_end_s);
+  double target = std::min(t_s, scenario_->sim.t_end_s);
+  if (host_driven_) target = std::min(target, host_.t1_s);
   while (t_s_ < target && !stopped_) step_with_limit(target);
 }
 
 void Simulation::step_with_limit(double t_limit) {
   if (finished()) return;
+  if (host_driven_) {
+    // no step beyond the prescribed motion of the upper stage
+    if (t_s_ >= host_.t1_s) return;
+    t_limit = std::min(t_limit, host_.t1_s);
+  }
   const double t0 = t_s_;
   const double t1 = next_stop_time(t_limit);
   const double max_rot = scenario_->sim.step.max_rotation_per_substep_rad;
@@ -367,17 +482,19 @@ void Simulation::step_with_limit(double t_limit) {
       dBodyAddTorque(g.ode_body, h.torque_body_nm.x(), h.torque_body_nm.y(), h.torque_body_nm.z());
       g.ode_torque_eci += h.torque_body_nm;
     }
+    if (host_driven_) prepare_kinematic_stage(t0, t1);
     world_->step(t1 - t0, scenario_->sim.step.separation_dt_s);
     correct_ode_spin(t1 - t0);
     ++ode_steps_;
   }
   for (size_t i = 0; i < groups_.size(); ++i) {
     Group& g = groups_[i];
-    if (g.members.empty() || g.ode_body) continue;
+    if (g.members.empty() || g.ode_body || (host_driven_ && i == 0)) continue;
     const ExternalLoads& loads = step_loads_[i];
     substeps_ += propagate_free_body(g.state, g.inertial, ref_, t0, t1, loads, max_rot);
   }
   if (burn_ >= 0) burn_dv_achieved_ += thrust_eci_n_ * ((t1 - t0) / groups_[0].mass.mass_kg);
+  if (host_driven_) set_upper_stage_from_host(t1);
   t_s_ = t1;
   ++steps_;
   check_state(t_s_);
@@ -495,7 +612,7 @@ void Simulation::correct_ode_spin(double h) {
     }
   }
   for (Group& g : groups_) {
-    if (!g.ode_body) continue;
+    if (!g.ode_body || (host_driven_ && &g == &groups_[0])) continue;
     g.state = OdeWorld::read_body(g.ode_body);
     const Vec3 spin = g.ode_spin_eci + h * g.ode_torque_eci;
     const Quat& q = g.state.quat_body_to_eci;
@@ -631,7 +748,10 @@ int Simulation::split_from_group(int b) {
 }
 
 void Simulation::ensure_in_ode(Group& g) {
-  if (!g.ode_body) g.ode_body = world_->add_body(g.state, g.inertial);
+  if (g.ode_body) return;
+  g.ode_body = world_->add_body(g.state, g.inertial);
+  // a prescribed upper stage is kinematic in ODE: joints and forces do not move it
+  if (host_driven_ && &g == &groups_[0]) dBodySetKinematic(g.ode_body);
 }
 
 void Simulation::update_ode_body(Group& g) {
@@ -644,6 +764,7 @@ void Simulation::update_ode_body(Group& g) {
   }
   world_->remove_body(g.ode_body);
   g.ode_body = world_->add_body(g.state, g.inertial);
+  if (host_driven_ && &g == &groups_[0]) dBodySetKinematic(g.ode_body);
   rebuild_joints();
 }
 
@@ -760,7 +881,7 @@ void Simulation::finish_separations() {
   for (int b = 1; b < body_count(); ++b)
     if (payloads_[b].phase == PayloadPhase::kJointed || payloads_[b].phase == PayloadPhase::kReleased)
       return;
-  us.state = OdeWorld::read_body(us.ode_body);
+  if (!host_driven_) us.state = OdeWorld::read_body(us.ode_body);
   world_->remove_body(us.ode_body);
   us.ode_body = nullptr;
 }
@@ -907,7 +1028,9 @@ double Simulation::refine_flyby(int a, int b, double& t_min) const {
   t_min = t_s_;
   const auto current = [&](int body) { return kinematics(body, groups_[bodies_[body].group].state); };
   double best = clearance_.surface_distance(a, b, current(a), current(b));
-  if (step_had_ode_ || ga >= static_cast<int>(step_start_states_.size()) ||
+  // (a prescribed upper stage is not re-propagated: the step's end value stands)
+  if (step_had_ode_ || (host_driven_ && (ga == 0 || gb == 0)) ||
+      ga >= static_cast<int>(step_start_states_.size()) ||
       gb >= static_cast<int>(step_start_states_.size()))
     return best;
   const double t0 = step_t0_s_, span = t_s_ - t0;

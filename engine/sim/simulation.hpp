@@ -103,6 +103,27 @@ class Simulation {
   /// Steps to the scenario's end time.
   void run_to_end() { advance_to(scenario_->sim.t_end_s); }
 
+  /// Host-driven mode: the host prescribes the upper stage's state (its own propagation) and
+  /// the Simulation computes the payloads relative to it. The upper stage is kinematic: the
+  /// separation springs' and joints' reactions, drag, host loads and the scenario's AOCS do not
+  /// move it; attached payloads ride with it, released ones are pushed by the springs against
+  /// it, free ones propagate under the scenario's gravity and drag. Switched on or off at
+  /// t = 0 before the first step (re-assembles the scenario; reset() keeps the mode). Throws
+  /// std::logic_error after the first step.
+  void set_host_driven(bool on);
+  bool host_driven() const { return host_driven_; }
+  /// Prescribes the upper stage's own CoG state (as body_state_eci(0) gives it) at t_s, with
+  /// t_s >= time_s(). At t_s == time_s() the upper stage (and what rides on it) is put there
+  /// now. Later, the steps up to t_s follow the motion between the current state and this one
+  /// (cubic Hermite in position through both velocities; attitude q0 exp(theta(s)) with theta a
+  /// cubic Hermite of the rotation vector through both rates), landing on it exactly; the
+  /// stepping stops at t_s until the next prescription. Throws std::invalid_argument for a
+  /// non-finite state, a quaternion whose norm is not 1 within 1e-6 (it is normalised), a time
+  /// before now, and std::logic_error outside host-driven mode.
+  void prescribe_upper_stage(double t_s, const BodyStateEci& s);
+  /// The time up to which the upper stage's motion is prescribed (host-driven mode).
+  double prescribed_until_s() const { return host_.t1_s; }
+
   double time_s() const { return t_s_; }
   /// At the end time, or stopped by a collision.
   bool finished() const { return t_s_ >= scenario_->sim.t_end_s || stopped_; }
@@ -285,6 +306,17 @@ class Simulation {
   bool step_had_ode_ = false;
   std::vector<RigidState> step_start_states_;
   std::vector<ExternalLoads> step_loads_;
+  // host-driven mode: the prescribed segment of the upper stage's motion (ECI, its own CoG)
+  struct HostSegment {
+    double t0_s = 0.0, t1_s = 0.0;
+    BodyStateEci s0, s1;
+    Vec3 theta_rad = Vec3::Zero();  // rotation vector q0^-1 q1, body axes of q0
+  };
+  bool host_driven_ = false;
+  HostSegment host_;
+  BodyStateEci host_state_at(double t_s) const;
+  void set_upper_stage_from_host(double t_s);
+  void prepare_kinematic_stage(double t0_s, double t1_s);
   // host loads: per body as given, per group (torque in ECI about the CoG) for this step
   std::vector<ExternalLoads> host_loads_;
   std::vector<ExternalLoads> host_group_loads_;
