@@ -82,11 +82,11 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 // Runs [start, end) on n worker processes (worker w takes start + w, start + w + n, ...),
 // each sending its rows over a pipe; deliver(run, line) is called in the parent as rows
-// arrive. Processes rather than threads: every ODE world of one process steps through ODE's one
+// arrive; deliver returns false to stop (the workers are then ended). Processes rather than threads: every ODE world of one process steps through ODE's one
 // process-wide default threading implementation, which is not safe to share between threads.
 void run_worker_processes(int n, std::int64_t start, std::int64_t end,
                           const std::function<std::string(std::int64_t)>& row,
-                          const std::function<void(std::int64_t, std::string)>& deliver) {
+                          const std::function<bool(std::int64_t, std::string)>& deliver) {
   std::fflush(nullptr);
   std::vector<pid_t> pids;
   std::vector<int> fds;
@@ -119,7 +119,8 @@ void run_worker_processes(int n, std::int64_t start, std::int64_t end,
   std::vector<bool> open(fds.size(), true);
   size_t n_open = fds.size();
   std::string error;
-  while (n_open > 0) {
+  bool stop = false;
+  while (n_open > 0 && !stop) {
     std::vector<pollfd> pf;
     std::vector<size_t> which;
     for (size_t i = 0; i < fds.size(); ++i)
@@ -150,9 +151,9 @@ void run_worker_processes(int n, std::int64_t start, std::int64_t end,
         std::string line = buf[i].substr(0, nl);
         buf[i].erase(0, nl + 1);
         const std::int64_t run = std::stoll(line.substr(0, line.find(',')));
-        if (error.empty()) {
+        if (error.empty() && !stop) {
           try {
-            deliver(run, std::move(line));
+            stop = !deliver(run, std::move(line));
           } catch (const std::exception& e) {
             error = e.what();
           }
@@ -165,9 +166,9 @@ void run_worker_processes(int n, std::int64_t start, std::int64_t end,
     if (open[i]) close(fds[i]);
   for (pid_t pid : pids) {
     int status = 0;
-    if (!error.empty()) kill(pid, SIGTERM);
+    if (!error.empty() || stop) kill(pid, SIGTERM);
     waitpid(pid, &status, 0);
-    if (error.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+    if (error.empty() && !stop && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
       error = "a worker process died (" +
               (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
                                    : "exit " + std::to_string(WEXITSTATUS(status))) + ")";
@@ -267,7 +268,8 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
   // rows arrive in any order; the writer appends them in run order (a reorder buffer)
   std::map<std::int64_t, std::string> pending;
   std::int64_t next_write = start;
-  auto accept = [&](std::int64_t run, std::string line) {
+  // returns false when keep_going stops the campaign
+  auto accept = [&](std::int64_t run, std::string line) -> bool {
     pending.emplace(run, std::move(line));
     while (!pending.empty() && pending.begin()->first == next_write) {
       std::string& l = pending.begin()->second;
@@ -285,19 +287,29 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
       pending.erase(pending.begin());
       ++next_write;
       if (opt.progress) opt.progress(prog);
+      if (opt.keep_going && !opt.keep_going(prog)) {
+        prog.cancelled = true;
+        return false;
+      }
     }
+    return true;
   };
   const int n_workers =
       static_cast<int>(std::min<std::int64_t>(std::max(1, opt.threads), opt.run_end - start));
   if (n_workers <= 1) {
     for (std::int64_t i = start; i < opt.run_end; ++i)
-      accept(i, simulate_run(*scenario, layout, opt.seed, i).line);
+      if (!accept(i, simulate_run(*scenario, layout, opt.seed, i).line)) break;
   } else {
     run_worker_processes(n_workers, start, opt.run_end, [&](std::int64_t i) {
       return simulate_run(*scenario, layout, opt.seed, i).line;
     }, accept);
   }
   std::fclose(f);
+  if (prog.cancelled) {
+    std::error_code ec;
+    fs::remove(dir / "mc_summary.json", ec);
+    return prog;
+  }
   if (next_write != opt.run_end)
     throw std::runtime_error("runs " + std::to_string(next_write) + ".." +
                              std::to_string(opt.run_end - 1) + " were not completed");

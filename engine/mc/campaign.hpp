@@ -29,6 +29,8 @@ struct CampaignProgress {
   std::int64_t ran_now = 0;
   std::int64_t collisions = 0;
   std::int64_t failures = 0;
+  /// keep_going asked the campaign to stop.
+  bool cancelled = false;
 };
 
 struct CampaignOptions {
@@ -47,10 +49,15 @@ struct CampaignOptions {
   bool resume = false;
   /// Called (under the writer's lock) after each row written; may be empty.
   std::function<void(const CampaignProgress&)> progress;
+  /// Asked after each row written (after progress); false stops the campaign at once: the
+  /// worker processes are ended, runs.csv keeps its header and the complete rows in run order
+  /// (none of the runs in flight), no mc_summary.json is left (a stale one is removed), and
+  /// the result says cancelled. A resume continues it. May be empty.
+  std::function<bool(const CampaignProgress&)> keep_going;
 };
 
 /// Runs the campaign, writes campaign.json, runs.csv and mc_summary.json; returns the final
-/// counts. Throws std::runtime_error on I/O errors or when --resume finds a different campaign.
+/// counts (cancelled: stopped by keep_going, without mc_summary.json). Throws std::runtime_error on I/O errors or when --resume finds a different campaign.
 CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
                               const CampaignOptions& opt);
 
