@@ -6,13 +6,22 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <memory>
 #include <new>
+#include <sstream>
+#include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "core/frames.hpp"
 #include "mast/version.hpp"
+#include "mc/campaign.hpp"
+#include "mc/dispersion.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -26,6 +35,9 @@ struct mast_sim {
   bool failed = false;
   std::string failure;  // the numerical failure's message while failed
   std::size_t event_cursor = 0;
+  // the Monte Carlo draw the scenario was made with (MAST_CREATE_DISPERSED)
+  bool dispersed = false;
+  mast::DrawRecord draw;
   mutable std::string errmsg;
 };
 
@@ -145,7 +157,45 @@ mast_status advancing(mast_sim* s, const char* fn, F&& f) {
   });
 }
 
-mast_status create(mast::LoadResult r, mast_sim** out, char* errbuf, std::size_t errbuf_size) {
+// reads a caller's options struct of the 0.2.0 layout T: struct_size at least min_size, at
+// most sizeof(T) unless the bytes beyond are zero (a newer header's fields left unset)
+template <class T>
+bool read_options(const T* in, std::size_t min_size, T& out, std::string& err, const char* what) {
+  out = T{};
+  if (in == nullptr) return true;
+  const std::size_t size = in->struct_size;
+  if (size < min_size) {
+    err = std::string(what) + ".struct_size is " + std::to_string(size) + ", must be sizeof(struct " +
+          what + ") (" + std::to_string(sizeof(T)) + ")";
+    return false;
+  }
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(in);
+  for (std::size_t i = sizeof(T); i < size; ++i)
+    if (bytes[i] != 0) {
+      err = std::string(what) + ": fields of a newer mast.h (struct_size " + std::to_string(size) +
+            ") that this library (" MAST_VERSION_STRING ") does not know are set";
+      return false;
+    }
+  std::memcpy(&out, in, std::min(size, sizeof(T)));
+  return true;
+}
+
+mast_status create(mast::LoadResult r, const mast_create_options* options, mast_sim** out,
+                   char* errbuf, std::size_t errbuf_size) {
+  mast_create_options opt;
+  std::string err;
+  if (!read_options(options, 24, opt, err, "mast_create_options")) {
+    write_errbuf(errbuf, errbuf_size, err);
+    return MAST_INVALID_ARGUMENT;
+  }
+  if (opt.flags & ~(MAST_CREATE_DISPERSED | MAST_CREATE_HOST_DRIVEN)) {
+    write_errbuf(errbuf, errbuf_size, "mast_create_options.flags: unknown bits " + std::to_string(opt.flags));
+    return MAST_INVALID_ARGUMENT;
+  }
+  if ((opt.flags & MAST_CREATE_DISPERSED) && opt.run < 0) {
+    write_errbuf(errbuf, errbuf_size, "mast_create_options.run must be >= 0 (got " + std::to_string(opt.run) + ")");
+    return MAST_INVALID_ARGUMENT;
+  }
   if (!r.ok()) {
     std::string text;
     for (const mast::Diagnostic& d : r.errors) text += mast::format_diagnostic(d) + "\n";
@@ -155,8 +205,18 @@ mast_status create(mast::LoadResult r, mast_sim** out, char* errbuf, std::size_t
   }
   auto h = std::make_unique<mast_sim>();
   h->scenario = r.scenario;
+  if (opt.flags & MAST_CREATE_DISPERSED) {
+    try {
+      h->scenario = mast::apply_dispersions(*r.scenario, opt.seed, opt.run, h->draw);
+    } catch (const mast::DispersionError& e) {
+      write_errbuf(errbuf, errbuf_size, std::string("run ") + std::to_string(opt.run) + ": " + e.what());
+      return MAST_INVALID_SCENARIO;
+    }
+    h->dispersed = true;
+  }
   try {
     h->sim = std::make_unique<mast::Simulation>(h->scenario);
+    if (opt.flags & MAST_CREATE_HOST_DRIVEN) h->sim->set_host_driven(true);
   } catch (const mast::NumericalFailure& e) {
     write_errbuf(errbuf, errbuf_size, std::string("numerical failure at t = 0: ") + e.what());
     return MAST_NUMERICAL_FAILURE;
@@ -209,6 +269,12 @@ MAST_API const char* mast_status_name(mast_status status) {
       return "MAST_FAILED_STATE";
     case MAST_NOT_ATTACHED:
       return "MAST_NOT_ATTACHED";
+    case MAST_WRONG_MODE:
+      return "MAST_WRONG_MODE";
+    case MAST_CANCELLED:
+      return "MAST_CANCELLED";
+    case MAST_IO_ERROR:
+      return "MAST_IO_ERROR";
   }
   return "MAST_UNKNOWN";
 }
@@ -225,7 +291,7 @@ MAST_API mast_status mast_create_from_json(const char* json_text, mast_sim** out
       write_errbuf(errbuf, errbuf_size, "mast_create_from_json: json_text is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    return create(mast::load_scenario_text(json_text), out, errbuf, errbuf_size);
+    return create(mast::load_scenario_text(json_text), nullptr, out, errbuf, errbuf_size);
   });
 }
 
@@ -241,8 +307,66 @@ MAST_API mast_status mast_create_from_file(const char* path, mast_sim** out, cha
       write_errbuf(errbuf, errbuf_size, "mast_create_from_file: path is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    return create(mast::load_scenario_file(path), out, errbuf, errbuf_size);
+    return create(mast::load_scenario_file(path), nullptr, out, errbuf, errbuf_size);
   });
+}
+
+MAST_API mast_status mast_create_from_json_ex(const char* json_text,
+                                              const struct mast_create_options* options,
+                                              mast_sim** out, char* errbuf, size_t errbuf_size) {
+  return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
+    if (out == nullptr) {
+      write_errbuf(errbuf, errbuf_size, "mast_create_from_json_ex: out is NULL");
+      return MAST_INVALID_ARGUMENT;
+    }
+    *out = nullptr;
+    if (json_text == nullptr) {
+      write_errbuf(errbuf, errbuf_size, "mast_create_from_json_ex: json_text is NULL");
+      return MAST_INVALID_ARGUMENT;
+    }
+    return create(mast::load_scenario_text(json_text), options, out, errbuf, errbuf_size);
+  });
+}
+
+MAST_API mast_status mast_create_from_file_ex(const char* path,
+                                              const struct mast_create_options* options,
+                                              mast_sim** out, char* errbuf, size_t errbuf_size) {
+  return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
+    if (out == nullptr) {
+      write_errbuf(errbuf, errbuf_size, "mast_create_from_file_ex: out is NULL");
+      return MAST_INVALID_ARGUMENT;
+    }
+    *out = nullptr;
+    if (path == nullptr) {
+      write_errbuf(errbuf, errbuf_size, "mast_create_from_file_ex: path is NULL");
+      return MAST_INVALID_ARGUMENT;
+    }
+    return create(mast::load_scenario_file(path), options, out, errbuf, errbuf_size);
+  });
+}
+
+MAST_API mast_status mast_dispersion_count(const mast_sim* sim, int32_t* count) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, count, "mast_dispersion_count");
+  *count = static_cast<int32_t>(sim->draw.values.size());
+  return ok(sim);
+}
+
+MAST_API mast_status mast_dispersion(const mast_sim* sim, int32_t k, const char** name,
+                                     double* value) {
+  MAST_CHECK_SIM(sim);
+  const auto& v = sim->draw.values;
+  if (mast_status st = check_index(sim, "mast_dispersion", "dispersed value", k, v.size())) return st;
+  if (name != nullptr) *name = v[static_cast<std::size_t>(k)].first.c_str();
+  if (value != nullptr) *value = v[static_cast<std::size_t>(k)].second;
+  return ok(sim);
+}
+
+MAST_API mast_status mast_run_seed(const mast_sim* sim, uint64_t* seed) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, seed, "mast_run_seed");
+  *seed = sim->dispersed ? sim->draw.seed : 0;
+  return ok(sim);
 }
 
 MAST_API void mast_destroy(mast_sim* sim) {
@@ -291,6 +415,13 @@ MAST_API mast_status mast_advance_to(mast_sim* sim, double t_s) {
     return fail(sim, MAST_OUT_OF_RANGE,
                 "mast_advance_to: t_s = " + std::to_string(t_s) +
                     " s is before the current time " + std::to_string(sim->sim->time_s()) + " s");
+  if (sim->sim->host_driven() &&
+      std::min(t_s, sim->scenario->sim.t_end_s) > sim->sim->prescribed_until_s())
+    return fail(sim, MAST_OUT_OF_RANGE,
+                "mast_advance_to: t_s = " + std::to_string(t_s) +
+                    " s is beyond the upper stage's last prescribed time " +
+                    std::to_string(sim->sim->prescribed_until_s()) +
+                    " s (host-driven mode: call mast_set_upper_stage_state first)");
   return advancing(sim, "mast_advance_to", [&]() -> mast_status {
     sim->sim->advance_to(t_s);
     return ok(sim);
@@ -542,12 +673,173 @@ MAST_API mast_status mast_apply_host_force(mast_sim* sim, int32_t body, const do
   if ((force_eci_n != nullptr && !finite3(force_eci_n)) ||
       (torque_body_nm != nullptr && !finite3(torque_body_nm)))
     return fail(sim, MAST_INVALID_ARGUMENT, "mast_apply_host_force: a component is not finite");
+  if (body == 0 && sim->sim->host_driven())
+    return fail(sim, MAST_WRONG_MODE,
+                "mast_apply_host_force: the upper stage is prescribed by the host (host-driven mode)");
   return advancing(sim, "mast_apply_host_force", [&]() -> mast_status {
     const Vec3 f = force_eci_n ? Vec3(force_eci_n[0], force_eci_n[1], force_eci_n[2]) : Vec3::Zero();
     const Vec3 t =
         torque_body_nm ? Vec3(torque_body_nm[0], torque_body_nm[1], torque_body_nm[2]) : Vec3::Zero();
     sim->sim->add_host_load(body, f, t);
     return ok(sim);
+  });
+}
+
+MAST_API mast_status mast_set_upper_stage_state(mast_sim* sim, double t_s,
+                                                const struct mast_body_state* state) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, state, "mast_set_upper_stage_state");
+  if (!sim->sim->host_driven())
+    return fail(sim, MAST_WRONG_MODE,
+                "mast_set_upper_stage_state: the sim is not in host-driven mode (create it with "
+                "MAST_CREATE_HOST_DRIVEN)");
+  bool finite = std::isfinite(t_s) && finite3(state->pos_eci_m) && finite3(state->vel_eci_mps) &&
+                finite3(state->rate_body_radps);
+  for (double q : state->quat_body_to_eci_wxyz) finite = finite && std::isfinite(q);
+  if (!finite)
+    return fail(sim, MAST_INVALID_ARGUMENT, "mast_set_upper_stage_state: a number is not finite");
+  if (t_s < sim->sim->time_s())
+    return fail(sim, MAST_OUT_OF_RANGE,
+                "mast_set_upper_stage_state: t_s = " + std::to_string(t_s) +
+                    " s is before the current time " + std::to_string(sim->sim->time_s()) + " s");
+  const double* q = state->quat_body_to_eci_wxyz;
+  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (std::abs(qn - 1.0) > 1e-6)
+    return fail(sim, MAST_INVALID_ARGUMENT,
+                "mast_set_upper_stage_state: quat_body_to_eci_wxyz has norm " + std::to_string(qn) +
+                    ", must be 1 within 1e-6");
+  return advancing(sim, "mast_set_upper_stage_state", [&]() -> mast_status {
+    mast::BodyStateEci s;
+    s.pos_eci_m = Vec3(state->pos_eci_m[0], state->pos_eci_m[1], state->pos_eci_m[2]);
+    s.vel_eci_mps = Vec3(state->vel_eci_mps[0], state->vel_eci_mps[1], state->vel_eci_mps[2]);
+    s.quat_body_to_eci = mast::Quat(q[0], q[1], q[2], q[3]);
+    s.rate_body_radps = Vec3(state->rate_body_radps[0], state->rate_body_radps[1], state->rate_body_radps[2]);
+    sim->sim->prescribe_upper_stage(t_s, s);
+    return ok(sim);
+  });
+}
+
+MAST_API mast_status mast_host_driven(const mast_sim* sim, int32_t* on, double* until_s) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, on, "mast_host_driven");
+  *on = sim->sim->host_driven() ? 1 : 0;
+  if (until_s != nullptr) *until_s = sim->sim->prescribed_until_s();
+  return ok(sim);
+}
+
+}  // extern "C"
+
+namespace {
+
+// a batch Monte Carlo run over mast::run_campaign (the code of `mast mc`)
+mast_status mc_run(mast::LoadResult r, const std::string& path, const std::string& text,
+                   const mast_mc_options* options, mast_mc_result* result, char* errbuf,
+                   std::size_t errbuf_size) {
+  if (result != nullptr) *result = mast_mc_result{};
+  mast_mc_options opt;
+  std::string err;
+  if (options == nullptr) {
+    write_errbuf(errbuf, errbuf_size, "mast_mc_run: options is NULL");
+    return MAST_INVALID_ARGUMENT;
+  }
+  if (!read_options(options, 56, opt, err, "mast_mc_options")) {
+    write_errbuf(errbuf, errbuf_size, err);
+    return MAST_INVALID_ARGUMENT;
+  }
+  if (opt.runs < 1 || opt.workers < 0 || opt.out_dir == nullptr || opt.out_dir[0] == '\0' ||
+      (opt.resume != 0 && opt.resume != 1)) {
+    write_errbuf(errbuf, errbuf_size,
+                 "mast_mc_run: needs runs >= 1, workers >= 0, a non-empty out_dir, resume 0 or 1");
+    return MAST_INVALID_ARGUMENT;
+  }
+  if (!r.ok()) {
+    std::string t;
+    for (const mast::Diagnostic& d : r.errors) t += mast::format_diagnostic(d) + "\n";
+    write_errbuf(errbuf, errbuf_size, t.empty() ? "the scenario does not load\n" : t);
+    return MAST_INVALID_SCENARIO;
+  }
+  mast::CampaignOptions c;
+  c.scenario_path = path.empty() ? std::string()
+                                 : std::filesystem::absolute(path).lexically_normal().string();
+  c.scenario_digest = mast::text_digest(text);
+  c.seed = opt.seed;
+  c.run_begin = 0;
+  c.run_end = opt.runs;
+  const unsigned cores = std::thread::hardware_concurrency();
+  c.threads = opt.workers > 0 ? opt.workers : static_cast<int>(cores > 0 ? cores : 1);
+  c.out_dir = opt.out_dir;
+  c.resume = opt.resume == 1;
+  if (opt.progress != nullptr) {
+    const mast_mc_progress_fn fn = opt.progress;
+    void* user = opt.user;
+    c.keep_going = [fn, user](const mast::CampaignProgress& p) {
+      return fn(user, p.done, p.total, p.collisions) == 0;
+    };
+  }
+  mast::CampaignProgress p;
+  try {
+    p = mast::run_campaign(r.scenario, c);
+  } catch (const std::runtime_error& e) {
+    write_errbuf(errbuf, errbuf_size, std::string("mast_mc_run: ") + e.what());
+    return MAST_IO_ERROR;
+  }
+  if (result != nullptr) {
+    result->runs_done = p.done;
+    result->runs_total = p.total;
+    result->collisions = p.collisions;
+    result->failures = p.failures;
+  }
+  if (p.cancelled) {
+    write_errbuf(errbuf, errbuf_size,
+                 "mast_mc_run: cancelled by the progress callback after " + std::to_string(p.done) +
+                     " of " + std::to_string(p.total) + " runs");
+    return MAST_CANCELLED;
+  }
+  write_errbuf(errbuf, errbuf_size, "");
+  return MAST_OK;
+}
+
+mast_status mc_guarded(char* errbuf, std::size_t errbuf_size, const std::function<mast_status()>& f) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    write_errbuf(errbuf, errbuf_size, std::string("internal error: ") + e.what());
+  } catch (...) {
+    write_errbuf(errbuf, errbuf_size, "internal error");
+  }
+  return MAST_ERROR;
+}
+
+}  // namespace
+
+extern "C" {
+
+MAST_API mast_status mast_mc_run_file(const char* path, const struct mast_mc_options* options,
+                                      struct mast_mc_result* result, char* errbuf,
+                                      size_t errbuf_size) {
+  return mc_guarded(errbuf, errbuf_size, [&]() -> mast_status {
+    if (path == nullptr) {
+      write_errbuf(errbuf, errbuf_size, "mast_mc_run_file: path is NULL");
+      return MAST_INVALID_ARGUMENT;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return mc_run(mast::load_scenario_file(path), path, text.str(), options, result, errbuf,
+                  errbuf_size);
+  });
+}
+
+MAST_API mast_status mast_mc_run_json(const char* json_text, const struct mast_mc_options* options,
+                                      struct mast_mc_result* result, char* errbuf,
+                                      size_t errbuf_size) {
+  return mc_guarded(errbuf, errbuf_size, [&]() -> mast_status {
+    if (json_text == nullptr) {
+      write_errbuf(errbuf, errbuf_size, "mast_mc_run_json: json_text is NULL");
+      return MAST_INVALID_ARGUMENT;
+    }
+    return mc_run(mast::load_scenario_text(json_text), "", json_text, options, result, errbuf,
+                  errbuf_size);
   });
 }
 

@@ -23,8 +23,8 @@
  *   payloads in scenario order.
  * - After a numerical failure (a NaN or a runaway state found while stepping) the call that
  *   found it returns MAST_NUMERICAL_FAILURE and the sim stays failed: calls that advance or
- *   command it (mast_step, mast_advance_to, mast_separate_now, mast_apply_host_force) return
- *   MAST_FAILED_STATE until mast_reset. Queries still answer, with the state at the failure.
+ *   command it (mast_step, mast_advance_to, mast_separate_now, mast_apply_host_force,
+ *   mast_set_upper_stage_state) return MAST_FAILED_STATE until mast_reset. Queries still answer, with the state at the failure.
  * - No C++ exception crosses this interface.
  *
  * Thread safety: a mast_sim is used by one thread at a time (calls on one handle are not
@@ -60,10 +60,16 @@ extern "C" {
 
 /* The version this header belongs to: major * 10000 + minor * 100 + patch. Compare it with
  * mast_version_number() at run time to detect a header/library mismatch. */
-#define MAST_VERSION_NUMBER 100
-#define MAST_VERSION_TEXT "0.1.0"
+#define MAST_VERSION_NUMBER 200
+#define MAST_VERSION_TEXT "0.2.0"
 
-/* The library's version number, major * 10000 + minor * 100 + patch (e.g. 100 for 0.1.0). */
+/* History: 0.1.0 the first ABI; 0.2.0 added create options (a Monte Carlo draw, host-driven
+ * mode: mast_create_from_json_ex, mast_create_from_file_ex, mast_dispersion_count,
+ * mast_dispersion, mast_run_seed, mast_set_upper_stage_state, mast_host_driven), batch Monte
+ * Carlo (mast_mc_run_file, mast_mc_run_json) and the status codes 9, 10, 11. A minor version
+ * only adds; a function, struct or enum value of an older minor version never changes. */
+
+/* The library's version number, major * 10000 + minor * 100 + patch (e.g. 200 for 0.2.0). */
 MAST_API int32_t mast_version_number(void);
 /* The library's version as text, "major.minor.patch"; a static string. */
 MAST_API const char* mast_version_string(void);
@@ -88,7 +94,14 @@ typedef enum mast_status {
   /* The sim failed numerically earlier; only mast_reset (or queries) until then. */
   MAST_FAILED_STATE = 7,
   /* A separation was commanded for a body that is not an attached payload. */
-  MAST_NOT_ATTACHED = 8
+  MAST_NOT_ATTACHED = 8,
+  /* The call does not fit the sim's mode: mast_set_upper_stage_state outside host-driven mode,
+   * a host force on the prescribed upper stage. (0.2.0) */
+  MAST_WRONG_MODE = 9,
+  /* The progress callback asked a batch Monte Carlo run to stop. (0.2.0) */
+  MAST_CANCELLED = 10,
+  /* A file or directory could not be written or read (batch Monte Carlo output). (0.2.0) */
+  MAST_IO_ERROR = 11
 } mast_status;
 
 /* The name of a status code ("MAST_OK", ...); a static string, "MAST_UNKNOWN" for others. */
@@ -115,6 +128,47 @@ MAST_API mast_status mast_create_from_json(const char* json_text, mast_sim** out
  * mast_create_from_json otherwise. */
 MAST_API mast_status mast_create_from_file(const char* path, mast_sim** out, char* errbuf,
                                            size_t errbuf_size);
+/* Options of mast_create_from_json_ex and mast_create_from_file_ex (0.2.0). The caller
+ * allocates it, zeroes it (memset or = {0}) and sets struct_size = sizeof(struct
+ * mast_create_options): a later minor version may append fields, and the library reads only
+ * the struct_size bytes it is given (a struct from a newer header with non-zero fields this
+ * library does not know is refused with MAST_INVALID_ARGUMENT). */
+struct mast_create_options {
+  /* sizeof(struct mast_create_options); at least 24 (the 0.2.0 size). */
+  uint32_t struct_size;
+  /* MAST_CREATE_* bits. */
+  uint32_t flags;
+  /* MAST_CREATE_DISPERSED: the campaign seed and the run index (>= 0). The sim is then run
+   * `run` of `mast mc SCENARIO --seed seed`: the same draw, the same results (its summary
+   * equals that run's row of runs.csv). */
+  uint64_t seed;
+  int64_t run;
+};
+/* Apply the scenario's dispersions, drawn for (seed, run) as by `mast mc`. */
+#define MAST_CREATE_DISPERSED 1u
+/* Host-driven mode: the host prescribes the upper stage's state (mast_set_upper_stage_state)
+ * and MAST computes the payloads relative to it. */
+#define MAST_CREATE_HOST_DRIVEN 2u
+
+/* mast_create_from_json with options (NULL options = mast_create_from_json). A draw that keeps
+ * breaking its rules is MAST_INVALID_SCENARIO with the message. */
+MAST_API mast_status mast_create_from_json_ex(const char* json_text,
+                                              const struct mast_create_options* options,
+                                              mast_sim** out, char* errbuf, size_t errbuf_size);
+/* mast_create_from_file with options. */
+MAST_API mast_status mast_create_from_file_ex(const char* path,
+                                              const struct mast_create_options* options,
+                                              mast_sim** out, char* errbuf, size_t errbuf_size);
+/* The number of dispersed values of the sim's draw (0 without MAST_CREATE_DISPERSED). */
+MAST_API mast_status mast_dispersion_count(const mast_sim* sim, int32_t* count);
+/* Dispersed value k (0 .. count-1) in draw order: its name as in the runs.csv header
+ * ("sat_a.mass_kg", "upper_stage.attitude_deg.x", ...; valid until the sim is destroyed) and
+ * the value drawn, in the unit of its name. Either output may be NULL. */
+MAST_API mast_status mast_dispersion(const mast_sim* sim, int32_t k, const char** name,
+                                     double* value);
+/* The run's own seed (runs.csv column `seed`), 0 without MAST_CREATE_DISPERSED. */
+MAST_API mast_status mast_run_seed(const mast_sim* sim, uint64_t* seed);
+
 /* Releases a handle and everything it owns. NULL is a harmless no-op. */
 MAST_API void mast_destroy(mast_sim* sim);
 /* The message of the last failed call on this handle, "" after a successful one. Valid until
@@ -323,6 +377,99 @@ MAST_API mast_status mast_separate_now(mast_sim* sim, int32_t body);
  * @param torque_body_nm Torque, the body's axes, N m; finite. NULL means zero. */
 MAST_API mast_status mast_apply_host_force(mast_sim* sim, int32_t body, const double force_eci_n[3],
                                            const double torque_body_nm[3]);
+
+/* --- host-driven mode (0.2.0) --------------------------------------------------------------
+ *
+ * In a sim created with MAST_CREATE_HOST_DRIVEN the host flies the upper stage: it gives the
+ * upper stage's state from its own flight-dynamics propagation, and MAST computes the payloads
+ * relative to it. The upper stage is kinematic: the reactions of the separation springs and
+ * joints, drag, host forces and the scenario's AOCS timeline (not run) do not move it. Attached
+ * payloads ride with it; released payloads are pushed by their springs against it (the springs
+ * push only the payload: the stage's recoil is whatever the host's trajectory says); free
+ * payloads propagate under the scenario's gravity and drag. The scenario's initial state places
+ * everything at t = 0 (a state prescribed at t = 0 moves the upper stage and what rides on it,
+ * not the payloads free from the start).
+ *
+ * A host loop:
+ *   for each host step to t_k: propagate the stage to t_k;
+ *       mast_set_upper_stage_state(sim, t_k, &state_k); mast_advance_to(sim, t_k);
+ *
+ * Between two prescribed times MAST may take several steps of its own (1 ms steps during a
+ * separation); the stage then follows a cubic Hermite in position through both velocities and,
+ * in attitude, q0 exp(theta) with theta a cubic Hermite of the rotation vector through both
+ * rates (exact for a constant spin about a fixed axis), and lands exactly on the prescribed
+ * state. Stepping stops at the last prescribed time: mast_step stops there (MAST_OK), and
+ * mast_advance_to beyond it is MAST_OUT_OF_RANGE. A fly-by between the stage and a payload is
+ * not refined within a step (the step's end value stands). */
+
+/* Prescribes the upper stage's state at t_s: the state of its own CoG as mast_body_state(sim,
+ * 0, ...) reports it (ECI position and velocity, quaternion body -> ECI (w, x, y, z) of norm 1
+ * within 1e-6 (it is normalised), body rates). t_s == the current time moves it now.
+ * @param t_s finite and >= the current time.
+ * @return MAST_OK; MAST_WRONG_MODE outside host-driven mode; MAST_INVALID_ARGUMENT for NULL,
+ *         a non-finite number or a quaternion that is not a unit one; MAST_OUT_OF_RANGE for
+ *         t_s before the current time; MAST_FAILED_STATE after a numerical failure. */
+MAST_API mast_status mast_set_upper_stage_state(mast_sim* sim, double t_s,
+                                                const struct mast_body_state* state);
+/* *on = 1 in host-driven mode, else 0; *until_s (may be NULL) = the last prescribed time. */
+MAST_API mast_status mast_host_driven(const mast_sim* sim, int32_t* on, double* until_s);
+
+/* --- batch Monte Carlo (0.2.0) -------------------------------------------------------------
+ *
+ * A campaign as `mast mc SCENARIO --runs N --seed S --threads T --out DIR` runs it, with the
+ * same code: DIR/campaign.json, DIR/runs.csv (one row per run, in run order, byte-identical to
+ * `mast mc`'s for the same scenario and seed), DIR/mc_summary.json (docs/monte_carlo.md). */
+
+/* Progress callback: called on the calling thread after each row written, with the rows in
+ * runs.csv, the total and the collisions so far. Return 0 to go on, non-zero to stop: the
+ * campaign stops at once (worker processes are ended), mast_mc_run_* returns MAST_CANCELLED,
+ * and DIR holds campaign.json and runs.csv with the header and the complete rows of runs
+ * 0 .. done-1 (nothing of the runs in flight), and no mc_summary.json: resume it with
+ * resume = 1 (or `mast mc ... --resume`). */
+typedef int32_t (*mast_mc_progress_fn)(void* user, int64_t runs_done, int64_t runs_total,
+                                       int64_t collisions);
+
+/* Options of a batch run; caller-allocated, zeroed, struct_size set (as mast_create_options). */
+struct mast_mc_options {
+  /* sizeof(struct mast_mc_options); at least 56 (the 0.2.0 size on LP64). */
+  uint32_t struct_size;
+  /* Worker processes (POSIX fork); 0: one per core. Results do not depend on it. */
+  int32_t workers;
+  /* Runs 0 .. runs-1, runs >= 1. */
+  int64_t runs;
+  /* The campaign seed. */
+  uint64_t seed;
+  /* The output directory (created with its parents if missing). */
+  const char* out_dir;
+  /* May be NULL. */
+  mast_mc_progress_fn progress;
+  void* user;
+  /* 1: continue the campaign in out_dir (keep its complete rows, run the missing ones). */
+  int32_t resume;
+  int32_t reserved;
+};
+
+/* Counts of a batch run (may be NULL). */
+struct mast_mc_result {
+  /* Rows in runs.csv, runs of the range, and of them collisions and numerical failures. */
+  int64_t runs_done;
+  int64_t runs_total;
+  int64_t collisions;
+  int64_t failures;
+};
+
+/* Runs a campaign of a scenario file (recorded in campaign.json, so `mast replay` works).
+ * @return MAST_OK, MAST_INVALID_ARGUMENT, MAST_INVALID_SCENARIO (diagnostics in errbuf),
+ *         MAST_CANCELLED, MAST_IO_ERROR (out_dir not writable, --resume of another campaign),
+ *         MAST_ERROR. errbuf as in mast_create_from_json. */
+MAST_API mast_status mast_mc_run_file(const char* path, const struct mast_mc_options* options,
+                                      struct mast_mc_result* result, char* errbuf,
+                                      size_t errbuf_size);
+/* The same for JSON text (campaign.json then names no scenario file: `mast replay` cannot
+ * re-run it; the ABI can, with mast_create_from_json_ex). */
+MAST_API mast_status mast_mc_run_json(const char* json_text, const struct mast_mc_options* options,
+                                      struct mast_mc_result* result, char* errbuf,
+                                      size_t errbuf_size);
 
 #if defined(__cplusplus) && defined(__GNUC__)
 #pragma GCC diagnostic pop
