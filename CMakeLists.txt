@@ -105,8 +105,10 @@ foreach(src IN LISTS MAST_C_API_TESTS)
   set_target_properties(c_api_${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                         C_EXTENSIONS OFF)
   target_compile_options(c_api_${name} PRIVATE -Wall -Wextra -pedantic -Werror)
-  target_compile_definitions(c_api_${name} PRIVATE MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(c_api_${name} PRIVATE MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             MAST_CLI="$<TARGET_FILE:mast>")
   target_link_libraries(c_api_${name} PRIVATE mast_shared Threads::Threads m)
+  add_dependencies(c_api_${name} mast)
   add_test(NAME c_api.${name} COMMAND c_api_${name})
 endforeach()
 add_test(NAME c_api.exports_only_mast
@@ -121,7 +123,8 @@ find_program(MAST_PYTHON3 python3)
 if(MAST_PYTHON3)
   add_test(NAME c_api.python_example
            COMMAND ${MAST_PYTHON3} ${CMAKE_SOURCE_DIR}/bindings_c/python/example.py
-                   ${CMAKE_SOURCE_DIR}/scenarios/separation_demo.json)
+                   ${CMAKE_SOURCE_DIR}/scenarios/separation_demo.json
+                   ${CMAKE_SOURCE_DIR}/test/c_api/mc_small.json python_example_mc)
   set_tests_properties(c_api.python_example PROPERTIES
                        ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
 endif()

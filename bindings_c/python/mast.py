@@ -5,6 +5,13 @@
         sim.advance_to(sim.end_time)
         print(sim.body_state(1)["pos_eci_m"])
 
+    # one Monte Carlo draw (run 7 of `mast mc S --seed 42`), and its dispersed values
+    with mast.Sim.from_file("s.json", seed=42, run=7) as sim:
+        print(sim.dispersions())
+    # a batch campaign with a progress callback (return True to stop it)
+    mast.mc_run("s.json", runs=100, seed=42, out_dir="out/mc",
+                progress=lambda done, total, collisions: print(done, total))
+
 The library is found from $MAST_LIBRARY, else libmast.so next to this file, in ../../build, or
 on the loader's path. numpy is optional: vectors come back as tuples, or numpy arrays when
 numpy is installed and Sim(..., numpy=True). Every failed call raises MastError with the
@@ -15,10 +22,12 @@ import ctypes
 import ctypes.util
 import os
 
-__all__ = ["MastError", "Sim", "library", "version"]
+__all__ = ["MastError", "Sim", "library", "mc_run", "version"]
 
 OK, ERROR, INVALID_ARGUMENT, INVALID_SCENARIO, NUMERICAL_FAILURE = 0, 1, 2, 3, 4
 NOT_FOUND, OUT_OF_RANGE, FAILED_STATE, NOT_ATTACHED = 5, 6, 7, 8
+WRONG_MODE, CANCELLED, IO_ERROR = 9, 10, 11
+CREATE_DISPERSED, CREATE_HOST_DRIVEN = 1, 2
 FLAG_GEOMETRY, FLAG_CONSTANT_SPHERES, FLAG_GROWING_SPHERES, FLAG_FLYBY = 1, 2, 4, 8
 
 _d3 = ctypes.c_double * 3
@@ -63,6 +72,28 @@ class _JointLoad(ctypes.Structure):
     _fields_ = [("t_s", ctypes.c_double), ("body", ctypes.c_int32),
                 ("joint_active", ctypes.c_int32), ("force_body_n", _d3),
                 ("torque_interface_body_nm", _d3)]
+
+
+class _CreateOptions(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("flags", ctypes.c_uint32),
+                ("seed", ctypes.c_uint64), ("run", ctypes.c_int64)]
+
+
+_PROGRESS = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64,
+                             ctypes.c_int64)
+
+
+class _McOptions(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_uint32), ("workers", ctypes.c_int32),
+                ("runs", ctypes.c_int64), ("seed", ctypes.c_uint64),
+                ("out_dir", ctypes.c_char_p), ("progress", _PROGRESS),
+                ("user", ctypes.c_void_p), ("resume", ctypes.c_int32),
+                ("reserved", ctypes.c_int32)]
+
+
+class _McResult(ctypes.Structure):
+    _fields_ = [("runs_done", ctypes.c_int64), ("runs_total", ctypes.c_int64),
+                ("collisions", ctypes.c_int64), ("failures", ctypes.c_int64)]
 
 
 class MastError(RuntimeError):
@@ -127,6 +158,20 @@ def library():
         "mast_joint_load": (st, [sim, i32, P(_JointLoad)]),
         "mast_separate_now": (st, [sim, i32]),
         "mast_apply_host_force": (st, [sim, i32, P(dbl), P(dbl)]),
+        # 0.2.0
+        "mast_create_from_json_ex": (st, [ctypes.c_char_p, P(_CreateOptions), P(sim),
+                                          ctypes.c_char_p, ctypes.c_size_t]),
+        "mast_create_from_file_ex": (st, [ctypes.c_char_p, P(_CreateOptions), P(sim),
+                                          ctypes.c_char_p, ctypes.c_size_t]),
+        "mast_dispersion_count": (st, [sim, P(i32)]),
+        "mast_dispersion": (st, [sim, i32, P(ctypes.c_char_p), P(dbl)]),
+        "mast_run_seed": (st, [sim, P(ctypes.c_uint64)]),
+        "mast_set_upper_stage_state": (st, [sim, dbl, P(_BodyState)]),
+        "mast_host_driven": (st, [sim, P(i32), P(dbl)]),
+        "mast_mc_run_file": (st, [ctypes.c_char_p, P(_McOptions), P(_McResult),
+                                  ctypes.c_char_p, ctypes.c_size_t]),
+        "mast_mc_run_json": (st, [ctypes.c_char_p, P(_McOptions), P(_McResult),
+                                  ctypes.c_char_p, ctypes.c_size_t]),
     }
     for name, (res, args) in protos.items():
         fn = getattr(lib, name)
@@ -159,18 +204,32 @@ class Sim:
             self._np = numpy
 
     @classmethod
-    def from_json(cls, text, numpy=False):
-        return cls(cls._create(library().mast_create_from_json, text), numpy)
+    def from_json(cls, text, numpy=False, seed=None, run=None, host_driven=False):
+        """From JSON text. seed and run (both or neither): Monte Carlo draw `run` of the
+        campaign seed `seed`, as run `run` of `mast mc --seed seed`. host_driven: the host
+        prescribes the upper stage's state (set_upper_stage_state)."""
+        return cls(cls._create(library().mast_create_from_json_ex, text, seed, run, host_driven),
+                   numpy)
 
     @classmethod
-    def from_file(cls, path, numpy=False):
-        return cls(cls._create(library().mast_create_from_file, os.fspath(path)), numpy)
+    def from_file(cls, path, numpy=False, seed=None, run=None, host_driven=False):
+        """From a scenario file; the options as from_json."""
+        return cls(cls._create(library().mast_create_from_file_ex, os.fspath(path), seed, run,
+                               host_driven), numpy)
 
     @staticmethod
-    def _create(fn, arg):
+    def _create(fn, arg, seed=None, run=None, host_driven=False):
+        if (seed is None) != (run is None):
+            raise ValueError("give both seed and run for a Monte Carlo draw, or neither")
+        opt = _CreateOptions(ctypes.sizeof(_CreateOptions), 0, 0, 0)
+        if seed is not None:
+            opt.flags |= CREATE_DISPERSED
+            opt.seed, opt.run = int(seed), int(run)
+        if host_driven:
+            opt.flags |= CREATE_HOST_DRIVEN
         h = ctypes.c_void_p()
         err = ctypes.create_string_buffer(1 << 16)
-        st = fn(arg.encode(), ctypes.byref(h), err, len(err))
+        st = fn(arg.encode(), ctypes.byref(opt), ctypes.byref(h), err, len(err))
         if st != OK:
             raise MastError(st, err.value.decode(errors="replace").strip())
         return h
@@ -304,3 +363,64 @@ class Sim:
         f = _d3(*force_eci_n) if force_eci_n is not None else None
         t = _d3(*torque_body_nm) if torque_body_nm is not None else None
         self._check(library().mast_apply_host_force(self._h, body, f, t))
+
+    # --- a Monte Carlo draw
+    def dispersions(self):
+        """The dispersed values of the draw: a dict name -> value, in draw order (names as in
+        the runs.csv header); empty without seed/run."""
+        n = self._get(library().mast_dispersion_count, ctypes.c_int32).value
+        out = {}
+        for k in range(n):
+            name, value = ctypes.c_char_p(), ctypes.c_double()
+            self._check(library().mast_dispersion(self._h, k, ctypes.byref(name),
+                                                  ctypes.byref(value)))
+            out[name.value.decode()] = value.value
+        return out
+
+    @property
+    def run_seed(self):
+        """The run's own seed (runs.csv column seed), 0 without seed/run."""
+        return self._get(library().mast_run_seed, ctypes.c_uint64).value
+
+    # --- host-driven mode
+    @property
+    def host_driven(self):
+        on, until = ctypes.c_int32(), ctypes.c_double()
+        self._check(library().mast_host_driven(self._h, ctypes.byref(on), ctypes.byref(until)))
+        return bool(on.value)
+
+    def set_upper_stage_state(self, t_s, pos_eci_m, vel_eci_mps, quat_body_to_eci_wxyz,
+                              rate_body_radps):
+        """Prescribes the upper stage's state (its own CoG, as body_state(0)) at t_s."""
+        s = _BodyState(_d3(*pos_eci_m), _d3(*vel_eci_mps), _d4(*quat_body_to_eci_wxyz),
+                       _d3(*rate_body_radps))
+        self._check(library().mast_set_upper_stage_state(self._h, float(t_s), ctypes.byref(s)))
+
+
+def mc_run(scenario, runs, seed, out_dir, workers=0, progress=None, resume=False, json_text=None):
+    """A batch Monte Carlo campaign (as `mast mc`) of a scenario file (or of json_text when
+    scenario is None) into out_dir. progress(done, total, collisions) is called after each
+    row; a true return value stops the campaign (MastError with status CANCELLED; out_dir then
+    holds the complete rows so far, resume=True continues). Returns a dict of counts."""
+    cb = _PROGRESS(0)
+    if progress is not None:
+        def _cb(_user, done, total, collisions):
+            try:
+                return 1 if progress(done, total, collisions) else 0
+            except Exception:  # an exception in the callback stops the campaign
+                return 1
+        cb = _PROGRESS(_cb)
+    opt = _McOptions(ctypes.sizeof(_McOptions), int(workers), int(runs), int(seed),
+                     os.fspath(out_dir).encode(), cb, None, 1 if resume else 0, 0)
+    res = _McResult()
+    err = ctypes.create_string_buffer(1 << 16)
+    if scenario is not None:
+        st = library().mast_mc_run_file(os.fspath(scenario).encode(), ctypes.byref(opt),
+                                        ctypes.byref(res), err, len(err))
+    else:
+        st = library().mast_mc_run_json(json_text.encode(), ctypes.byref(opt), ctypes.byref(res),
+                                        err, len(err))
+    if st != OK:
+        raise MastError(st, err.value.decode(errors="replace").strip())
+    return {"runs_done": res.runs_done, "runs_total": res.runs_total,
+            "collisions": res.collisions, "failures": res.failures}

@@ -24,7 +24,8 @@
  * - After a numerical failure (a NaN or a runaway state found while stepping) the call that
  *   found it returns MAST_NUMERICAL_FAILURE and the sim stays failed: calls that advance or
  *   command it (mast_step, mast_advance_to, mast_separate_now, mast_apply_host_force,
- *   mast_set_upper_stage_state) return MAST_FAILED_STATE until mast_reset. Queries still answer, with the state at the failure.
+ *   mast_set_upper_stage_state) return MAST_FAILED_STATE until mast_reset. Queries still
+ *   answer, with the state at the failure.
  * - No C++ exception crosses this interface.
  *
  * Thread safety: a mast_sim is used by one thread at a time (calls on one handle are not
@@ -370,6 +371,8 @@ MAST_API mast_status mast_joint_load(const mast_sim* sim, int32_t k, struct mast
 MAST_API mast_status mast_separate_now(mast_sim* sim, int32_t body);
 /* Applies a host load to a body over the next step only (the first step taken by the next
  * mast_step or mast_advance_to), then it is cleared; several calls before a step add up.
+ * In host-driven mode the upper stage takes none (MAST_WRONG_MODE), and a load on a payload
+ * riding on it has no effect.
  * The force acts through the body's CoG; an attached body (riding in the upper composite)
  * passes it to the composite at the body's CoG, so it also adds a torque about the
  * composite's CoG.
