@@ -117,6 +117,10 @@ add_test(NAME c_api.exports_only_mast
 add_test(NAME c_api.host_example
          COMMAND mast_host ${CMAKE_SOURCE_DIR}/scenarios/separation_demo.json)
 set_tests_properties(c_api.host_example PROPERTIES PASS_REGULAR_EXPRESSION "minimum clearance")
+add_test(NAME c_api.host_example_draw
+         COMMAND mast_host ${CMAKE_SOURCE_DIR}/test/c_api/mc_small.json 7 2)
+set_tests_properties(c_api.host_example_draw PROPERTIES
+                     PASS_REGULAR_EXPRESSION "upper_stage.attitude_deg.x.*minimum clearance")
 
 # the Python module over the ABI (ctypes), run when python3 is there
 find_program(MAST_PYTHON3 python3)

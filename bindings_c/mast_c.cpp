@@ -157,8 +157,10 @@ mast_status advancing(mast_sim* s, const char* fn, F&& f) {
   });
 }
 
-// reads a caller's options struct of the 0.2.0 layout T: struct_size at least min_size, at
-// most sizeof(T) unless the bytes beyond are zero (a newer header's fields left unset)
+// reads a caller's options struct of layout T: struct_size at least min_size (the size of the
+// struct's first version, 0.2.0: sizeof(T) today; a later minor version that appends fields
+// keeps accepting that size), larger only if the bytes beyond sizeof(T) are zero (the fields
+// of a newer header left unset)
 template <class T>
 bool read_options(const T* in, std::size_t min_size, T& out, std::string& err, const char* what) {
   out = T{};
@@ -184,7 +186,7 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
                    char* errbuf, std::size_t errbuf_size) {
   mast_create_options opt;
   std::string err;
-  if (!read_options(options, 24, opt, err, "mast_create_options")) {
+  if (!read_options(options, sizeof(mast_create_options), opt, err, "mast_create_options")) {
     write_errbuf(errbuf, errbuf_size, err);
     return MAST_INVALID_ARGUMENT;
   }
@@ -742,7 +744,7 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
     write_errbuf(errbuf, errbuf_size, "mast_mc_run: options is NULL");
     return MAST_INVALID_ARGUMENT;
   }
-  if (!read_options(options, 56, opt, err, "mast_mc_options")) {
+  if (!read_options(options, sizeof(mast_mc_options), opt, err, "mast_mc_options")) {
     write_errbuf(errbuf, errbuf_size, err);
     return MAST_INVALID_ARGUMENT;
   }

@@ -1,8 +1,12 @@
 /* An example host written only against mast.h: loads a scenario, steps to the end, prints the
- * separations (from the events) and the minimum clearance (from the pairs).
- * usage: mast_host scenario.json */
+ * separations (from the events) and the minimum clearance (from the pairs). With a seed and a
+ * run index it runs that Monte Carlo draw (run K of `mast mc scenario --seed S`) and prints
+ * its dispersed values first.
+ * usage: mast_host scenario.json [seed run] */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "mast/mast.h"
 
@@ -22,21 +26,40 @@ int main(int argc, char** argv) {
   struct mast_event ev;
   int32_t got = 0;
 
-  if (argc != 2) {
-    fprintf(stderr, "usage: %s scenario.json\n", argv[0]);
+  struct mast_create_options opt;
+
+  if (argc != 2 && argc != 4) {
+    fprintf(stderr, "usage: %s scenario.json [seed run]\n", argv[0]);
     return 2;
+  }
+  memset(&opt, 0, sizeof opt);
+  opt.struct_size = (uint32_t)sizeof opt;
+  if (argc == 4) {
+    opt.flags = MAST_CREATE_DISPERSED;
+    opt.seed = strtoull(argv[2], NULL, 10);
+    opt.run = strtoll(argv[3], NULL, 10);
   }
   if (mast_version_number() != MAST_VERSION_NUMBER) {
     fprintf(stderr, "mast_host: header %d, library %d\n", MAST_VERSION_NUMBER,
             (int)mast_version_number());
     return 1;
   }
-  st = mast_create_from_file(argv[1], &sim, err, sizeof err);
+  st = mast_create_from_file_ex(argv[1], &opt, &sim, err, sizeof err);
   if (st != MAST_OK) {
     fprintf(stderr, "mast_host: %s: %s\n%s", argv[1], mast_status_name(st), err);
     return 1;
   }
   printf("MAST %s: %s\n", mast_version_string(), argv[1]);
+  if (argc == 4) {
+    int32_t nd = 0, i;
+    const char* name;
+    double value;
+    printf("Monte Carlo run %s of seed %s:\n", argv[3], argv[2]);
+    if (check(sim, mast_dispersion_count(sim, &nd), "mast_dispersion_count")) nd = 0;
+    for (i = 0; i < nd; ++i)
+      if (!check(sim, mast_dispersion(sim, i, &name, &value), "mast_dispersion"))
+        printf("  %-40s %.9g\n", name, value);
+  }
 
   /* the host's loop: one step at a time, reading the new events as they come */
   while (!finished) {

@@ -37,8 +37,7 @@ void read_dispersions(JsonObject& top, Scenario& sc) {
     if (!o.check_non_negative("sigma", sigma) || !sigma) ok = false;
     e.sigma = sigma.value_or(0.0);
     e.relative = o.boolean("relative", false).value_or(false);
-    if (e.relative && e.parameter == DispersedParameter::kAttitudeDeg && param &&
-        *param == "attitude_deg") {
+    if (e.relative && param && *param == "attitude_deg") {
       o.error("relative", "attitude_deg has no nominal to be relative to: give sigma in deg");
       ok = false;
     }

@@ -135,7 +135,7 @@ MAST_API mast_status mast_create_from_file(const char* path, mast_sim** out, cha
  * the struct_size bytes it is given (a struct from a newer header with non-zero fields this
  * library does not know is refused with MAST_INVALID_ARGUMENT). */
 struct mast_create_options {
-  /* sizeof(struct mast_create_options); at least 24 (the 0.2.0 size). */
+  /* sizeof(struct mast_create_options); at least the 0.2.0 size (24 bytes). */
   uint32_t struct_size;
   /* MAST_CREATE_* bits. */
   uint32_t flags;
@@ -434,7 +434,7 @@ typedef int32_t (*mast_mc_progress_fn)(void* user, int64_t runs_done, int64_t ru
 
 /* Options of a batch run; caller-allocated, zeroed, struct_size set (as mast_create_options). */
 struct mast_mc_options {
-  /* sizeof(struct mast_mc_options); at least 56 (the 0.2.0 size on LP64). */
+  /* sizeof(struct mast_mc_options); at least the 0.2.0 size (56 bytes on LP64). */
   uint32_t struct_size;
   /* Worker processes (POSIX fork); 0: one per core. Results do not depend on it. */
   int32_t workers;
