@@ -75,6 +75,27 @@ static int column(char** header, int n, const char* name) {
   return -1;
 }
 
+/* reads the n numbers of the array `key` of the body `body` in a summary.json text */
+static int summary_array(const char* json, const char* body, const char* key, double* out, int n) {
+  char pat[256];
+  const char* p;
+  char* end;
+  int i;
+  snprintf(pat, sizeof pat, "\"name\": \"%s\"", body);
+  p = strstr(json, "\"bodies\"");
+  if (p == NULL || (p = strstr(p, pat)) == NULL) return 0;
+  snprintf(pat, sizeof pat, "\"%s\"", key);
+  if ((p = strstr(p, pat)) == NULL || (p = strchr(p, '[')) == NULL) return 0;
+  ++p;
+  for (i = 0; i < n; ++i) {
+    out[i] = strtod(p, &end);
+    if (end == p) return 0;
+    p = end;
+    while (*p == ',' || *p == ' ' || *p == '\n') ++p;
+  }
+  return 1;
+}
+
 struct progress_log {
   int calls;
   int64_t last_done;
@@ -116,7 +137,7 @@ int main(void) {
 
   /* fresh output directories (the test may run again in the same build directory) */
   rc = system("rm -rf mc_test_out_abi mc_test_out_cli mc_test_out_cancel mc_test_out_cancel2 "
-              "mc_test_out_err");
+              "mc_test_out_err mc_test_out_replay");
   CHECK(rc == 0);
 
   /* the batch run and `mast mc` with the same seed (and another worker count) */
@@ -242,7 +263,32 @@ int main(void) {
       CHECK(p.t_min_surface_s == strtod(r[c + 1], NULL));
       CHECK(p.flags == (uint32_t)strtoul(r[c + 2], NULL, 10));
     }
-    /* a draw differs from the nominal scenario, and reset keeps the draw */
+    /* the final states equal those of `mast replay DIR --run K` (summary.json) exactly */
+    snprintf(cmd, sizeof cmd, "\"%s\" replay mc_test_out_cli --run %d --out mc_test_out_replay",
+             MAST_CLI, K);
+    CHECK(system(cmd) == 0);
+    {
+      char* summary = read_file("mc_test_out_replay/summary.json");
+      int32_t nb = 0, bi, c;
+      REQUIRE(summary != NULL);
+      CHECK_STATUS(mast_body_count(sim, &nb), MAST_OK);
+      for (bi = 0; bi < nb; ++bi) {
+        struct mast_body_state bs;
+        double pos[3], vel[3], quat[4];
+        CHECK_STATUS(mast_body_name(sim, bi, &name), MAST_OK);
+        CHECK_STATUS(mast_body_state(sim, bi, &bs), MAST_OK);
+        REQUIRE(summary_array(summary, name, "pos_eci_m", pos, 3));
+        REQUIRE(summary_array(summary, name, "vel_eci_mps", vel, 3));
+        REQUIRE(summary_array(summary, name, "quat_body_to_eci_wxyz", quat, 4));
+        for (c = 0; c < 3; ++c) {
+          CHECK(bs.pos_eci_m[c] == pos[c]);
+          CHECK(bs.vel_eci_mps[c] == vel[c]);
+        }
+        for (c = 0; c < 4; ++c) CHECK(bs.quat_body_to_eci_wxyz[c] == quat[c]);
+      }
+      free(summary);
+    }
+    /* reset keeps the draw */
     CHECK_STATUS(mast_reset(sim), MAST_OK);
     CHECK_STATUS(mast_dispersion_count(sim, &count), MAST_OK);
     CHECK(count == n_draws);
