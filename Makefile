@@ -9,7 +9,7 @@ OUT ?= out/$(basename $(notdir $(SCENARIO)))
 DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev \
             nlohmann-json3-dev doctest-dev
 
-.PHONY: all deps configure build test test-asan run bench clean
+.PHONY: all deps configure build test test-asan run bench bench-quick clean
 
 all: build
 
@@ -47,8 +47,14 @@ test-asan: deps
 run: build
 	$(BUILD_DIR)/mast run $(SCENARIO) --out $(OUT)
 
+# every figure of docs/performance.md, with the brute-force baseline (~15 min on 2 free cores);
+# writes bench/results.json
 bench: build
 	$(BUILD_DIR)/mast_bench
+
+# the same without the baseline and with shorter campaigns (~1 min); writes build/bench_quick.json
+bench-quick: build
+	$(BUILD_DIR)/mast_bench --quick --out $(BUILD_DIR)/bench_quick.json
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan out

@@ -1,18 +1,41 @@
-// mast_bench: benchmark harness. Prints a table; run with `make bench`.
+// mast_bench: the benchmark harness of issue 10 (docs/performance.md). Prints a table and writes
+// bench/results.json. Run with `make bench` (everything, ~15 min on 2 free cores) or
+// `make bench-quick` (no brute-force baseline, shorter campaigns).
 //
-// free_bodies_21: 21 free bodies (the upper stage and 20 payloads already free) in the paper's
-// Table 4 orbit, propagated for 6000 s with the default step policy.
-// coast_attached_N: 1000 s of coast with N payloads riding in the upper composite.
-// separation_window_N: 4 s around one payload's separation (its 1 s pre-separation window on
-// an ODE fixed joint, the cosine spring's impulse) with N - 1 others still attached; the
-// steps column counts the ODE steps.
+//   mast_bench [--quick] [--no-baseline] [--out FILE]
+//
+// Every case runs in a forked child process of its own, so that its peak RSS (getrusage:
+// RUSAGE_SELF for the process that runs it, RUSAGE_CHILDREN for its campaign workers) is its
+// own. Cases:
+//   vega_ssms                the reference scenario, one run on one core (best of 3)
+//   vega_ssms_0-1400         the first 1400 s, normal and --brute-force: the baseline ratio,
+//                            every pair's minimum distance and collision verdict compared
+//   collision checking       vega_ssms with the broad phase on / off against no geometry
+//   campaign vega_ssms_mc    the reference scenario with dispersions: 1 and 2 workers (the
+//                            ratio), 100 and 1000 runs with 2 workers (throughput, peak RSS)
+//   campaign single_separation[_no_window]  scenarios/single_separation.json: 1 and 2 workers,
+//                            100 and 1000 runs (peak RSS); _no_window sets its
+//                            pre_separation_window_s to 0 (no joint-load window)
+//   free_bodies_21, coast_attached_N, separation_window_N  step costs of the building blocks
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
-#include <memory>
-
+#include <cstdio>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "mc/campaign.hpp"
 #include "scenario/load_scenario.hpp"
@@ -21,8 +44,280 @@
 namespace {
 
 using namespace mast;
+using ojson = nlohmann::ordered_json;
 
-std::shared_ptr<const Scenario> free_bodies_scenario(int n_payloads, double t_end_s) {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// --- running a case in a child process -------------------------------------------------------
+
+// Runs f in a forked child; f returns a JSON object, to which the child adds its peak RSS
+// (peak_rss_kb: the child itself; workers_peak_rss_kb: the largest of its worker processes).
+ojson in_child(const std::function<ojson()>& f) {
+  std::fflush(nullptr);
+  int p[2];
+  if (pipe(p) != 0) return {{"error", "pipe"}};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(p[0]);
+    ojson j;
+    try {
+      j = f();
+    } catch (const std::exception& e) {
+      j["error"] = e.what();
+    }
+    rusage self{}, children{};
+    getrusage(RUSAGE_SELF, &self);
+    getrusage(RUSAGE_CHILDREN, &children);
+    j["peak_rss_kb"] = self.ru_maxrss;
+    if (children.ru_maxrss > 0) j["workers_peak_rss_kb"] = children.ru_maxrss;
+    const std::string s = j.dump();
+    size_t off = 0;
+    while (off < s.size()) {
+      const ssize_t k = write(p[1], s.data() + off, s.size() - off);
+      if (k <= 0) break;
+      off += static_cast<size_t>(k);
+    }
+    close(p[1]);
+    std::fflush(nullptr);
+    _exit(0);
+  }
+  close(p[1]);
+  std::string s;
+  char buf[4096];
+  ssize_t k;
+  while ((k = read(p[0], buf, sizeof buf)) > 0) s.append(buf, static_cast<size_t>(k));
+  close(p[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (s.empty()) return {{"error", "the case's process died"}};
+  return ojson::parse(s);
+}
+
+// --- scenarios --------------------------------------------------------------------------------
+
+std::shared_ptr<const Scenario> load_or_die(const std::string& text, const std::string& what) {
+  const LoadResult r = load_scenario_text(text, MAST_SOURCE_DIR "/scenarios");
+  if (!r.ok()) {
+    std::fprintf(stderr, "mast_bench: cannot load %s\n", what.c_str());
+    for (const Diagnostic& d : r.errors) std::fprintf(stderr, "  %s\n", format_diagnostic(d).c_str());
+    std::exit(2);
+  }
+  return r.scenario;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::shared_ptr<const Scenario> vega() {
+  return load_or_die(read_file(MAST_SOURCE_DIR "/scenarios/vega_ssms.json"), "vega_ssms.json");
+}
+
+// the reference scenario with dispersions (paper Table 3's parameters; the sigmas are ours)
+std::shared_ptr<const Scenario> vega_mc() {
+  ojson j = ojson::parse(read_file(MAST_SOURCE_DIR "/scenarios/vega_ssms.json"));
+  j["dispersions"] = ojson::parse(R"([
+    {"target": "*", "parameter": "mass_kg", "sigma": 0.02, "relative": true, "truncate_sigma": 3},
+    {"target": "*", "parameter": "moi_kgm2", "sigma": 0.05, "relative": true, "truncate_sigma": 3},
+    {"target": "*", "parameter": "cog_body_m", "sigma": 0.005, "truncate_sigma": 3},
+    {"target": "*", "parameter": "t_sep_s", "sigma": 0.01, "truncate_sigma": 3},
+    {"target": "*", "parameter": "t_act_s", "sigma": 0.002, "truncate_sigma": 3},
+    {"target": "*", "parameter": "f_max_n", "sigma": 0.05, "relative": true, "truncate_sigma": 3},
+    {"target": "*", "parameter": "f_k_n", "sigma": 0.05, "relative": true, "truncate_sigma": 3},
+    {"target": "*", "parameter": "stroke_m", "sigma": 0.02, "relative": true, "truncate_sigma": 3}
+  ])");
+  return load_or_die(j.dump(), "vega_ssms.json with dispersions");
+}
+
+std::shared_ptr<const Scenario> single_separation(bool window) {
+  ojson j = ojson::parse(read_file(MAST_SOURCE_DIR "/scenarios/single_separation.json"));
+  if (!window) j["simulation"]["step"]["pre_separation_window_s"] = 0.0;
+  return load_or_die(j.dump(), "single_separation.json");
+}
+
+// --- single runs ------------------------------------------------------------------------------
+
+struct RunFigures {
+  double wall_s = 1e300;
+  std::int64_t steps = 0, ode_steps = 0;
+  long long gjk = 0;
+};
+
+RunFigures best_run(const std::shared_ptr<const Scenario>& sc, int reps, SimulationOptions o = {}) {
+  RunFigures f;
+  o.record_joint_loads = false;
+  for (int rep = 0; rep < reps; ++rep) {
+    Simulation sim(sc, o);
+    const double t0 = now_s();
+    sim.run_to_end();
+    f.wall_s = std::min(f.wall_s, now_s() - t0);
+    f.steps = sim.steps_taken();
+    f.ode_steps = sim.ode_steps_taken();
+    f.gjk = sim.clearance().narrow_checks();
+  }
+  return f;
+}
+
+ojson run_case(const std::string& name, const std::shared_ptr<const Scenario>& sc, int reps) {
+  const RunFigures f = best_run(sc, reps);
+  return {{"case", name},
+          {"scenario", sc->name},
+          {"bodies", sc->payloads.size() + 1},
+          {"runs", 1},
+          {"workers", 1},
+          {"wall_s", f.wall_s},
+          {"runs_per_s", 1.0 / f.wall_s},
+          {"steps", f.steps},
+          {"ode_steps", f.ode_steps},
+          {"us_per_step", f.wall_s / static_cast<double>(f.steps) * 1e6},
+          {"real_time_factor", sc->sim.t_end_s / f.wall_s}};
+}
+
+// --- the brute-force baseline -----------------------------------------------------------------
+
+ojson baseline_case() {
+  auto sc = std::make_shared<Scenario>(*vega());
+  sc->sim.t_end_s = 1400.0;
+  SimulationOptions normal_o, brute_o;
+  normal_o.record_joint_loads = brute_o.record_joint_loads = false;
+  brute_o.brute_force = true;
+  // normal: best of 3; brute force: once (minutes)
+  double normal_wall = 1e300;
+  std::unique_ptr<Simulation> normal;
+  for (int rep = 0; rep < 3; ++rep) {
+    normal = std::make_unique<Simulation>(sc, normal_o);
+    const double t0 = now_s();
+    normal->run_to_end();
+    normal_wall = std::min(normal_wall, now_s() - t0);
+  }
+  Simulation brute(sc, brute_o);
+  const double t0 = now_s();
+  brute.run_to_end();
+  const double brute_wall = now_s() - t0;
+
+  ojson pairs = ojson::array();
+  double worst_abs = 0.0, worst_rel = 0.0;
+  std::string worst_pair;
+  int compared = 0, verdicts_equal = 0, within = 0;
+  const auto& np = normal->clearance().pairs();
+  const auto& bp = brute.clearance().pairs();
+  for (size_t i = 0; i < np.size() && i < bp.size(); ++i) {
+    if (!np[i].active && !bp[i].active) continue;
+    ++compared;
+    const std::string name = normal->body_name(np[i].a) + "/" + normal->body_name(np[i].b);
+    const double d = std::abs(np[i].min_surface_m - bp[i].min_surface_m);
+    const double rel = d / std::max(std::abs(bp[i].min_surface_m), 1e-12);
+    const bool same_verdict = np[i].flags == bp[i].flags && np[i].active == bp[i].active;
+    const bool ok = d <= 1e-3 || rel <= 1e-3;
+    verdicts_equal += same_verdict;
+    within += ok;
+    if (d > worst_abs) worst_abs = d, worst_pair = name;
+    worst_rel = std::max(worst_rel, rel);
+    pairs.push_back({{"pair", name},
+                     {"min_surface_m", np[i].min_surface_m},
+                     {"t_min_s", np[i].t_min_surface_s},
+                     {"brute_min_surface_m", bp[i].min_surface_m},
+                     {"brute_t_min_s", bp[i].t_min_surface_s},
+                     {"delta_m", d},
+                     {"flags", np[i].flags},
+                     {"brute_flags", bp[i].flags}});
+  }
+  double worst_dv = 0.0;
+  for (size_t i = 0; i < normal->separations().size() && i < brute.separations().size(); ++i)
+    worst_dv = std::max(worst_dv, (normal->separations()[i].rel_vel_eci_mps -
+                                   brute.separations()[i].rel_vel_eci_mps).norm());
+  return {{"case", "vega_ssms_0-1400_baseline"},
+          {"scenario", sc->name},
+          {"t_end_s", sc->sim.t_end_s},
+          {"normal", {{"wall_s", normal_wall},
+                      {"steps", normal->steps_taken()},
+                      {"us_per_step", normal_wall / static_cast<double>(normal->steps_taken()) * 1e6},
+                      {"real_time_factor", sc->sim.t_end_s / normal_wall},
+                      {"gjk_calls", normal->clearance().narrow_checks()}}},
+          {"brute_force", {{"wall_s", brute_wall},
+                           {"steps", brute.steps_taken()},
+                           {"us_per_step", brute_wall / static_cast<double>(brute.steps_taken()) * 1e6},
+                           {"real_time_factor", sc->sim.t_end_s / brute_wall},
+                           {"gjk_calls", brute.clearance().narrow_checks()}}},
+          {"ratio", brute_wall / normal_wall},
+          {"pairs_compared", compared},
+          {"pairs_within_1mm_or_0.1pct", within},
+          {"verdicts_equal", verdicts_equal},
+          {"max_delta_m", worst_abs},
+          {"max_delta_pair", worst_pair},
+          {"max_delta_rel", worst_rel},
+          {"max_separation_velocity_delta_mps", worst_dv},
+          {"separations", normal->separations().size()},
+          {"pairs", pairs}};
+}
+
+// --- collision checking -----------------------------------------------------------------------
+
+ojson collision_case() {
+  const auto sc = vega();
+  const RunFigures on = best_run(sc, 3);
+  auto no_geometry = std::make_shared<Scenario>(*sc);
+  no_geometry->upper_stage.shapes.clear();
+  for (auto& m : no_geometry->upper_stage.modules) m.shapes.clear();
+  for (auto& d : no_geometry->dispensers) d.shapes.clear();
+  for (auto& p : no_geometry->payloads) p.shapes.clear();
+  auto all_pairs = std::make_shared<Scenario>(*sc);
+  all_pairs->collision.near_distance_m = 1e12;  // GJK on every monitored pair at every step
+  const RunFigures none = best_run(no_geometry, 3);
+  const RunFigures off = best_run(all_pairs, 3);
+  auto per_step = [&](const RunFigures& f) {
+    return (f.wall_s - none.wall_s) / static_cast<double>(f.steps) * 1e6;
+  };
+  return {{"case", "vega_ssms_collision_checking"},
+          {"broad_phase_on", {{"us_per_step", per_step(on)}, {"gjk_calls", on.gjk}, {"steps", on.steps}}},
+          {"broad_phase_off", {{"us_per_step", per_step(off)}, {"gjk_calls", off.gjk}, {"steps", off.steps}}}};
+}
+
+// --- campaigns --------------------------------------------------------------------------------
+
+ojson campaign_case(const std::string& name, const std::shared_ptr<const Scenario>& sc, int runs,
+                    int workers) {
+  // steps of one nominal run, for the per-step figure
+  Simulation nominal(sc);
+  nominal.set_record_joint_loads(false);
+  nominal.run_to_end();
+  const double steps = static_cast<double>(nominal.steps_taken());
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("mast_bench_" + name + "_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  CampaignOptions o;
+  o.scenario_path = "(bench)";
+  o.seed = 7;
+  o.run_begin = 0;
+  o.run_end = runs;
+  o.threads = workers;
+  o.out_dir = dir.string();
+  const double t0 = now_s();
+  const CampaignProgress p = run_campaign(sc, o);
+  const double wall = now_s() - t0;
+  std::filesystem::remove_all(dir);
+  return {{"case", name},
+          {"scenario", sc->name},
+          {"bodies", sc->payloads.size() + 1},
+          {"runs", runs},
+          {"workers", workers},
+          {"wall_s", wall},
+          {"runs_per_s", runs / wall},
+          {"steps", steps},
+          {"us_per_step", wall * workers / (runs * steps) * 1e6},
+          {"real_time_factor", runs * sc->sim.t_end_s / wall},
+          {"collisions", p.collisions},
+          {"failures", p.failures}};
+}
+
+// --- the building blocks (step costs) ---------------------------------------------------------
+
+std::shared_ptr<Scenario> free_bodies_scenario(int n_payloads, double t_end_s) {
   auto sc = std::make_shared<Scenario>();
   sc->name = "bench_free_bodies";
   sc->sim.t_end_s = t_end_s;
@@ -52,8 +347,8 @@ std::shared_ptr<const Scenario> free_bodies_scenario(int n_payloads, double t_en
 
 // an upper stage spinning at the Table 4 rate carrying n payloads on a ring, each with one
 // cosine spring; payload 0 separates at t_sep
-std::shared_ptr<const Scenario> attached_scenario(int n, double t_end_s, double t_sep_s) {
-  auto sc = std::const_pointer_cast<Scenario>(free_bodies_scenario(0, t_end_s));
+std::shared_ptr<Scenario> attached_scenario(int n, double t_end_s, double t_sep_s) {
+  auto sc = free_bodies_scenario(0, t_end_s);
   sc->name = "bench_attached";
   for (int i = 0; i < n; ++i) {
     PayloadSpec p;
@@ -78,167 +373,209 @@ std::shared_ptr<const Scenario> attached_scenario(int n, double t_end_s, double 
   return sc;
 }
 
-double time_run(Simulation& sim, double t_s) {
-  sim.reset();
-  const auto t0 = std::chrono::steady_clock::now();
-  sim.advance_to(t_s);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+ojson block_case(const std::string& name, int bodies, double wall, std::int64_t steps,
+                 double simulated_s) {
+  return {{"case", name},
+          {"bodies", bodies},
+          {"runs", 1},
+          {"workers", 1},
+          {"wall_s", wall},
+          {"steps", steps},
+          {"us_per_step", wall / static_cast<double>(steps) * 1e6},
+          {"real_time_factor", simulated_s / wall}};
 }
 
-void bench_attached() {
-  for (int n : {1, 5, 20}) {
-    // coast with n payloads in the composite: 1000 s, no separation in it
-    {
-      auto sc = attached_scenario(n, 2000.0, 1500.0);
-      Simulation sim(sc);
-      double best = 1e300;
-      for (int rep = 0; rep < 5; ++rep) best = std::min(best, time_run(sim, 1000.0));
-      std::printf("%-22s %8d %10.4f %10lld %12lld %12.2f %12.0f\n",
-                  ("coast_attached_" + std::to_string(n)).c_str(), sim.body_count(), best,
-                  static_cast<long long>(sim.steps_taken()),
-                  static_cast<long long>(sim.substeps_taken()),
-                  best / static_cast<double>(sim.steps_taken()) * 1e6, 1000.0 / best);
+ojson building_blocks() {
+  ojson out = ojson::array();
+  {
+    auto sc = free_bodies_scenario(20, 6000.0);
+    Simulation sim(sc);
+    sim.run_to_end();  // warm-up
+    double best = 1e300;
+    for (int rep = 0; rep < 5; ++rep) {
+      sim.reset();
+      const double t0 = now_s();
+      sim.run_to_end();
+      best = std::min(best, now_s() - t0);
     }
-    // one separation window (pre-separation window + actuation) with n - 1 others attached
+    out.push_back(block_case("free_bodies_21", sim.body_count(), best, sim.steps_taken(), 6000.0));
+  }
+  for (int n : {1, 5, 20}) {
     {
-      auto sc = attached_scenario(n, 20.0, 10.0);
-      Simulation sim(sc);
-      sim.advance_to(8.0);
+      // coast with n payloads in the composite: 1000 s, no separation in it
+      Simulation sim(attached_scenario(n, 2000.0, 1500.0));
+      double best = 1e300;
+      for (int rep = 0; rep < 5; ++rep) {
+        sim.reset();
+        const double t0 = now_s();
+        sim.advance_to(1000.0);
+        best = std::min(best, now_s() - t0);
+      }
+      out.push_back(block_case("coast_attached_" + std::to_string(n), sim.body_count(), best,
+                               sim.steps_taken(), 1000.0));
+    }
+    {
+      // one separation window (pre-separation window + actuation) with n - 1 others attached
+      Simulation sim(attached_scenario(n, 20.0, 10.0));
       double best = 1e300;
       std::int64_t ode_steps = 0;
       for (int rep = 0; rep < 5; ++rep) {
         sim.reset();
         sim.advance_to(8.0);
         const std::int64_t s0 = sim.ode_steps_taken();
-        const auto t0 = std::chrono::steady_clock::now();
+        const double t0 = now_s();
         sim.advance_to(12.0);
-        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        best = std::min(best, now_s() - t0);
         ode_steps = sim.ode_steps_taken() - s0;
       }
-      std::printf("%-22s %8d %10.4f %10lld %12s %12.2f %12.0f\n",
-                  ("separation_window_" + std::to_string(n)).c_str(), sim.body_count(), best,
-                  static_cast<long long>(ode_steps), "-",
-                  best / static_cast<double>(ode_steps) * 1e6, 4.0 / best);
+      out.push_back(block_case("separation_window_" + std::to_string(n), sim.body_count(), best,
+                               ode_steps, 4.0));
     }
   }
+  return out;
 }
 
-double best_run(const std::shared_ptr<const Scenario>& sc, int reps, std::int64_t& steps,
-                long long& gjk) {
-  double best = 1e300;
-  for (int rep = 0; rep < reps; ++rep) {
-    Simulation sim(sc);
-    sim.set_record_joint_loads(false);
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.run_to_end();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    steps = sim.steps_taken();
-    gjk = sim.clearance().narrow_checks();
-  }
-  return best;
-}
+// --- output -----------------------------------------------------------------------------------
 
-// the reference scenario end to end, and the cost of its collision checking with and
-// without the broad phase (against the same run with no geometry, where no GJK runs)
-void bench_reference() {
-  const LoadResult r = load_scenario_file(MAST_SOURCE_DIR "/scenarios/vega_ssms.json");
-  if (!r.ok()) {
-    std::printf("vega_ssms: cannot load\n");
+void print_row(const ojson& c) {
+  if (c.contains("error")) {
+    std::printf("%-34s ERROR %s\n", c.value("case", "?").c_str(), c["error"].get<std::string>().c_str());
     return;
   }
-  std::int64_t steps = 0;
-  long long gjk = 0;
-  const double t = best_run(r.scenario, 3, steps, gjk);
-  std::printf("%-22s %8zu %10.4f %10lld %12s %12.2f %12.0f\n", "vega_ssms", r.scenario->payloads.size() + 1,
-              t, static_cast<long long>(steps), "-", t / static_cast<double>(steps) * 1e6,
-              r.scenario->sim.t_end_s / t);
-  auto no_geometry = std::make_shared<Scenario>(*r.scenario);
-  no_geometry->upper_stage.shapes.clear();
-  for (auto& m : no_geometry->upper_stage.modules) m.shapes.clear();
-  for (auto& d : no_geometry->dispensers) d.shapes.clear();
-  for (auto& p : no_geometry->payloads) p.shapes.clear();
-  auto all_pairs = std::make_shared<Scenario>(*r.scenario);
-  all_pairs->collision.near_distance_m = 1e12;  // GJK on every monitored pair at every step
-  std::int64_t s0 = 0, s2 = 0;
-  long long g0 = 0, g2 = 0;
-  const double t0 = best_run(no_geometry, 3, s0, g0);
-  const double t2 = best_run(all_pairs, 3, s2, g2);
-  std::printf("\ncollision checking on vega_ssms (time beyond the same run without geometry):\n");
-  std::printf("  broad phase on : %8.4f s over %lld steps = %8.2f us/step, %lld GJK calls\n", t - t0,
-              static_cast<long long>(steps), (t - t0) / static_cast<double>(steps) * 1e6, gjk);
-  std::printf("  broad phase off: %8.4f s over %lld steps = %8.2f us/step, %lld GJK calls\n", t2 - t0,
-              static_cast<long long>(s2), (t2 - t0) / static_cast<double>(s2) * 1e6, g2);
+  auto num = [&](const char* k) { return c.contains(k) ? c[k].get<double>() : NAN; };
+  std::printf("%-34s %6.0f %6.0f %5.0f %10.3f %10.1f %11.0f %9.2f %11.0f %9.1f %9.1f\n",
+              c["case"].get<std::string>().c_str(), num("bodies"), num("runs"), num("workers"),
+              num("wall_s"), num("runs_per_s"), num("steps"), num("us_per_step"),
+              num("real_time_factor"), num("peak_rss_kb") / 1024.0,
+              num("workers_peak_rss_kb") / 1024.0);
 }
 
-// campaign throughput: runs/s with 1 and 2 workers (the same runs: equal runs.csv)
-double campaign_runs_per_s(const std::shared_ptr<const Scenario>& sc, int runs, int workers) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("mast_bench_mc_" + std::to_string(workers));
-  std::filesystem::remove_all(dir);
-  CampaignOptions o;
-  o.scenario_path = "(bench)";
-  o.seed = 7;
-  o.run_begin = 0;
-  o.run_end = runs;
-  o.threads = workers;
-  o.out_dir = dir.string();
-  const auto t0 = std::chrono::steady_clock::now();
-  run_campaign(sc, o);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::filesystem::remove_all(dir);
-  return runs / wall;
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
 }
 
-// an upper stage and one payload on a cosine spring, 60 s after the separation
-std::shared_ptr<const Scenario> single_separation_scenario() {
-  auto sc = std::const_pointer_cast<Scenario>(attached_scenario(1, 61.0, 1.0));
-  sc->name = "bench_single_separation";
-  sc->sim.output_dt_s = 61.0;
-  return sc;
-}
-
-void bench_campaigns() {
-  std::printf("\ncampaign throughput (runs/s, same run indices):\n");
-  const LoadResult r = load_scenario_file(MAST_SOURCE_DIR "/scenarios/vega_ssms.json");
-  if (r.ok()) {
-    const double one = campaign_runs_per_s(r.scenario, 10, 1);
-    const double two = campaign_runs_per_s(r.scenario, 10, 2);
-    std::printf("  vega_ssms, 10 runs        : 1 worker %7.2f, 2 workers %7.2f, ratio %.2f\n", one,
-                two, two / one);
-  }
-  const auto single = single_separation_scenario();
-  const double one = campaign_runs_per_s(single, 400, 1);
-  const double two = campaign_runs_per_s(single, 400, 2);
-  std::printf("  single separation, 400 runs: 1 worker %7.1f, 2 workers %7.1f, ratio %.2f\n", one,
-              two, two / one);
-}
-
-void bench_free_bodies() {
-  const double t_end = 6000.0;
-  auto sc = free_bodies_scenario(20, t_end);
-  Simulation sim(sc);
-  sim.run_to_end();  // warm-up
-  double best = 1e300;
-  for (int rep = 0; rep < 5; ++rep) {
-    sim.reset();
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.run_to_end();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::printf("%-22s %8d %10.4f %10lld %12lld %12.2f %12.0f\n", "free_bodies_21", sim.body_count(),
-              best, static_cast<long long>(sim.steps_taken()),
-              static_cast<long long>(sim.substeps_taken()), best / static_cast<double>(sim.steps_taken()) * 1e6,
-              t_end / best);
+double load_average() {
+  double l[3] = {0, 0, 0};
+  return getloadavg(l, 3) > 0 ? l[0] : NAN;
 }
 
 }  // namespace
 
-int main() {
-  std::printf("%-22s %8s %10s %10s %12s %12s %12s\n", "case", "bodies", "wall_s", "steps",
-              "rk4_substeps", "us_per_step", "rt_factor");
-  bench_free_bodies();
-  bench_attached();
-  bench_reference();
-  bench_campaigns();
+int main(int argc, char** argv) {
+  bool quick = false, baseline = true;
+  std::string out = MAST_SOURCE_DIR "/bench/results.json";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") {
+      quick = true;
+      baseline = false;
+    } else if (a == "--no-baseline") {
+      baseline = false;
+    } else if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE]\n");
+      return 64;
+    }
+  }
+  ojson results;
+  results["generated_utc"] = utc_now();
+  results["host"] = {{"cores", sysconf(_SC_NPROCESSORS_ONLN)}, {"load_average_1min_at_start", load_average()}};
+  results["quick"] = quick;
+  ojson cases = ojson::array();
+  std::printf("%-34s %6s %6s %5s %10s %10s %11s %9s %11s %9s %9s\n", "case", "bodies", "runs",
+              "wrk", "wall_s", "runs/s", "steps", "us/step", "rt_factor", "rss_MB", "wrk_MB");
+  auto add = [&](ojson c) {
+    print_row(c);
+    std::fflush(stdout);
+    cases.push_back(std::move(c));
+  };
+
+  add(in_child([] { return run_case("vega_ssms", vega(), 3); }));
+  add(in_child([] { return run_case("single_separation", single_separation(true), 5); }));
+
+  const int vega_ratio_runs = quick ? 6 : 20;
+  const ojson v1 = in_child([&] { return campaign_case("mc_vega_ssms_1w", vega_mc(), vega_ratio_runs, 1); });
+  add(v1);
+  const ojson v2 = in_child([&] { return campaign_case("mc_vega_ssms_2w", vega_mc(), vega_ratio_runs, 2); });
+  add(v2);
+  const int ss_runs = quick ? 1000 : 4000;
+  const ojson s1 = in_child([&] { return campaign_case("mc_single_separation_1w", single_separation(true), ss_runs, 1); });
+  add(s1);
+  const ojson s2 = in_child([&] { return campaign_case("mc_single_separation_2w", single_separation(true), ss_runs, 2); });
+  add(s2);
+  const ojson n1 = in_child([&] { return campaign_case("mc_single_separation_no_window_1w", single_separation(false), ss_runs, 1); });
+  add(n1);
+  const ojson n2 = in_child([&] { return campaign_case("mc_single_separation_no_window_2w", single_separation(false), ss_runs, 2); });
+  add(n2);
+  // memory: peak RSS at 100 and 1000 runs (2 workers)
+  ojson memory = ojson::array();
+  for (int runs : {100, 1000}) {
+    ojson c = in_child([&] {
+      return campaign_case("mc_single_separation_2w_" + std::to_string(runs), single_separation(true), runs, 2);
+    });
+    add(c);
+    memory.push_back(c);
+  }
+  if (!quick)
+    for (int runs : {100, 1000}) {
+      ojson c = in_child([&] { return campaign_case("mc_vega_ssms_2w_" + std::to_string(runs), vega_mc(), runs, 2); });
+      add(c);
+      memory.push_back(c);
+    }
+
+  for (ojson& c : in_child([] { return ojson{{"blocks", building_blocks()}}; })["blocks"]) add(c);
+
+  const ojson coll = in_child(collision_case);
+  std::printf("\ncollision checking on vega_ssms (beyond the same run without geometry): broad phase on "
+              "%.2f us/step (%lld GJK calls), off %.2f us/step (%lld GJK calls)\n",
+              coll["broad_phase_on"]["us_per_step"].get<double>(),
+              coll["broad_phase_on"]["gjk_calls"].get<long long>(),
+              coll["broad_phase_off"]["us_per_step"].get<double>(),
+              coll["broad_phase_off"]["gjk_calls"].get<long long>());
+  results["collision_checking"] = coll;
+
+  auto ratio = [](const ojson& a, const ojson& b) {
+    return a.contains("runs_per_s") && b.contains("runs_per_s")
+               ? b["runs_per_s"].get<double>() / a["runs_per_s"].get<double>()
+               : NAN;
+  };
+  ojson scaling = {{"vega_ssms_mc", ratio(v1, v2)},
+                   {"single_separation", ratio(s1, s2)},
+                   {"single_separation_no_window", ratio(n1, n2)}};
+  std::printf("\n2-worker / 1-worker throughput: vega_ssms_mc %.2f, single_separation %.2f, "
+              "single_separation_no_window %.2f\n",
+              scaling["vega_ssms_mc"].get<double>(), scaling["single_separation"].get<double>(),
+              scaling["single_separation_no_window"].get<double>());
+  results["worker_scaling"] = scaling;
+  results["memory"] = memory;
+
+  if (baseline) {
+    std::printf("\nbrute-force baseline: vega_ssms 0-1400 s (minutes)...\n");
+    std::fflush(stdout);
+    const ojson b = in_child(baseline_case);
+    if (b.contains("error")) {
+      std::printf("  ERROR %s\n", b["error"].get<std::string>().c_str());
+    } else {
+      std::printf("  normal %.3f s (%lld steps), brute force %.1f s (%lld steps): %.0f times faster\n"
+                  "  %d pairs compared: %d within 1 mm or 0.1 %%, %d with the same verdicts; largest "
+                  "delta %.3g mm (%s); separation velocities within %.3g m/s\n",
+                  b["normal"]["wall_s"].get<double>(), b["normal"]["steps"].get<long long>(),
+                  b["brute_force"]["wall_s"].get<double>(), b["brute_force"]["steps"].get<long long>(),
+                  b["ratio"].get<double>(), b["pairs_compared"].get<int>(),
+                  b["pairs_within_1mm_or_0.1pct"].get<int>(), b["verdicts_equal"].get<int>(),
+                  b["max_delta_m"].get<double>() * 1e3, b["max_delta_pair"].get<std::string>().c_str(),
+                  b["max_separation_velocity_delta_mps"].get<double>());
+    }
+    results["baseline"] = b;
+  }
+  results["cases"] = cases;
+  results["host"]["load_average_1min_at_end"] = load_average();
+  std::ofstream f(out);
+  f << results.dump(2) << "\n";
+  std::printf("\nresults in %s\n", out.c_str());
   return 0;
 }

@@ -18,7 +18,8 @@ namespace mast::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: mast run SCENARIO [--out DIR] [--t-end S] [--fail-on-collision] [--quiet]\n"
+    "usage: mast run SCENARIO [--out DIR] [--t-end S] [--fail-on-collision] [--brute-force]\n"
+    "                [--quiet]\n"
     "\n"
     "Runs a scenario to its end time and writes, in DIR (default out/<scenario file name>):\n"
     "  summary.json    status, times, steps, final ECI state and elements per body, events\n"
@@ -34,6 +35,9 @@ constexpr const char* kHelp =
     "\n"
     "  --t-end S             stop at S seconds instead of the scenario's end time\n"
     "  --fail-on-collision   exit 1 when any pair collided (geometry or collision spheres)\n"
+    "  --brute-force         the benchmark baseline: a fixed 1 ms step throughout, every\n"
+    "                        payload an ODE body on its fixed joint from t = 0, every pair\n"
+    "                        checked every step (same models; slow: docs/performance.md)\n"
     "\n"
     "A geometric collision stops the run (status \"collision\" in summary.json) unless the\n"
     "scenario sets /collision/continue_after_collision.\n"
@@ -47,6 +51,7 @@ struct RunArgs {
   std::string out_dir;
   bool quiet = false;
   bool fail_on_collision = false;
+  bool brute_force = false;
   std::optional<double> t_end_s;
 };
 
@@ -60,6 +65,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       r.quiet = true;
     } else if (a == "--fail-on-collision") {
       r.fail_on_collision = true;
+    } else if (a == "--brute-force") {
+      r.brute_force = true;
     } else if (a == "--t-end" && i + 1 < args.size()) {
       char* end = nullptr;
       const double t = std::strtod(args[++i].c_str(), &end);
@@ -121,7 +128,9 @@ int cmd_run(const std::vector<std::string>& args) {
     PairsCsvWriter pairs((dir / "pairs.csv").string());
     std::unique_ptr<Simulation> sim;
     try {
-      sim = std::make_unique<Simulation>(r.scenario);
+      SimulationOptions so;
+      so.brute_force = ra->brute_force;
+      sim = std::make_unique<Simulation>(r.scenario, so);
       sim->set_sampler([&](const Simulation& s) {
         traj.sample(s);
         pairs.sample(s);
@@ -149,8 +158,8 @@ int cmd_run(const std::vector<std::string>& args) {
     for (const PairState& p : sim->clearance().pairs())
       collided += (p.flags & (kFlagGeometry | kFlagConstantSpheres | kFlagGrowingSpheres)) ? 1 : 0;
     if (!ra->quiet) {
-      std::printf("%s: %s at %g s in %.3f s wall (%lld steps, real-time factor %.0f)\n",
-                  r.scenario->name.c_str(),
+      std::printf("%s%s: %s at %g s in %.3f s wall (%lld steps, real-time factor %.0f)\n",
+                  r.scenario->name.c_str(), ra->brute_force ? " (brute force)" : "",
                   info.status == RunStatus::kCollision ? "stopped by a collision" : "completed",
                   sim->time_s(), info.wall_time_s, static_cast<long long>(sim->steps_taken()),
                   sim->time_s() / std::max(info.wall_time_s, 1e-9));

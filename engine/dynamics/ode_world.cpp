@@ -11,6 +11,8 @@ namespace mast {
 
 namespace {
 
+constexpr double kErp = 0.2;  // ODE's default error reduction
+
 [[noreturn]] void throw_ode(int errnum, const char* msg, va_list ap) {
   char buf[512];
   std::vsnprintf(buf, sizeof buf, msg, ap);
@@ -51,6 +53,7 @@ OdeWorld::OdeWorld() {
 
 OdeWorld::~OdeWorld() {
   if (world_) {
+    // dWorldDestroy destroys the bodies and joints still in it
     dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
     dWorldDestroy(world_);
   }
@@ -73,7 +76,7 @@ dBodyID OdeWorld::add_body(const RigidState& s, const InertialParams& ip) {
   const Vec3 w = q * s.rate_body_radps;
   dBodySetAngularVel(b, w.x(), w.y(), w.z());
   dBodySetGyroscopicMode(b, 1);
-  ++body_count_;
+  bodies_.push_back(b);
   return b;
 }
 
@@ -92,11 +95,45 @@ RigidState OdeWorld::read_body(dBodyID b) {
 
 void OdeWorld::remove_body(dBodyID b) {
   dBodyDestroy(b);
-  --body_count_;
+  bodies_.erase(std::find(bodies_.begin(), bodies_.end(), b));
+}
+
+dJointID OdeWorld::add_fixed_joint(dBodyID a, dBodyID b, dJointFeedback* feedback) {
+  dJointID j = dJointCreateFixed(world_, nullptr);
+  joints_.push_back(j);
+  dJointAttach(j, a, b);
+  dJointSetFixed(j);
+  // a fixed joint keeps its own ERP for its position rows, copied from the world's at
+  // creation, i.e. from whatever the last (scaled) step set: give it the nominal value, so
+  // that a joint does not depend on the step before it (nor a run on the run before it)
+  dJointSetFixedParam(j, dParamERP, kErp);
+  dJointSetFeedback(j, feedback);
+  return j;
+}
+
+dJointID OdeWorld::add_slider_joint(dBodyID a, dBodyID b, const Vec3& axis,
+                                    dJointFeedback* feedback) {
+  dJointID j = dJointCreateSlider(world_, nullptr);
+  joints_.push_back(j);
+  dJointAttach(j, a, b);
+  dJointSetSliderAxis(j, axis.x(), axis.y(), axis.z());
+  dJointSetFeedback(j, feedback);
+  return j;
+}
+
+void OdeWorld::remove_joint(dJointID j) {
+  dJointDestroy(j);
+  joints_.erase(std::find(joints_.begin(), joints_.end(), j));
+}
+
+void OdeWorld::clear() {
+  for (dJointID j : joints_) dJointDestroy(j);
+  joints_.clear();
+  for (dBodyID b : bodies_) dBodyDestroy(b);
+  bodies_.clear();
 }
 
 void OdeWorld::step(double dt_s, double nominal_dt_s) {
-  constexpr double kErp = 0.2;  // ODE's default
   dWorldSetERP(world_, kErp * std::min(1.0, dt_s / nominal_dt_s));
   dWorldStep(world_, dt_s);
 }

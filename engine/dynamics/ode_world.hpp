@@ -5,6 +5,8 @@
 
 #include <ode/ode.h>
 
+#include <vector>
+
 #include "dynamics/free_flight.hpp"
 #include "dynamics/rigid_state.hpp"
 
@@ -27,13 +29,26 @@ class OdeWorld {
   dBodyID add_body(const RigidState& s, const InertialParams& ip);
   /// Reads a body's state back in MAST's conventions.
   static RigidState read_body(dBodyID b);
-  /// Destroys a body (and the joints attached to it).
+  /// Destroys a body (its joints must have been removed first).
   void remove_body(dBodyID b);
+  /// A fixed joint between a and b at their present relative pose, with its feedback.
+  dJointID add_fixed_joint(dBodyID a, dBodyID b, dJointFeedback* feedback);
+  /// A slider joint between a and b along axis (world axes), with its feedback.
+  dJointID add_slider_joint(dBodyID a, dBodyID b, const Vec3& axis, dJointFeedback* feedback);
+  /// Destroys a joint made by add_*_joint.
+  void remove_joint(dJointID j);
+  /// Destroys every joint and body: the world is as created (for reuse by the next run; a
+  /// run's result does not depend on what the world held before, test "a reused world").
+  void clear();
   /// Number of bodies in the world.
-  int body_count() const { return body_count_; }
+  int body_count() const { return static_cast<int>(bodies_.size()); }
+  /// Number of joints in the world.
+  int joint_count() const { return static_cast<int>(joints_.size()); }
   /// Advances the world by dt_s with dWorldStep (deterministic; QuickStep is not used).
   /// The joints' error reduction is scaled by dt_s / nominal_dt_s (at most 1), so that a step
-  /// shorter than the nominal one does not correct joint drift with a large velocity.
+  /// shorter than the nominal one does not correct joint drift with a large velocity (ODE
+  /// applies the world's ERP to a fixed joint's orientation rows; its position rows keep the
+  /// nominal 0.2 set at its creation).
   void step(double dt_s, double nominal_dt_s);
   dWorldID id() const { return world_; }
 
@@ -42,7 +57,9 @@ class OdeWorld {
   // each world steps with its own (self-threaded) threading implementation: ODE's default one
   // is shared by all worlds and is not safe when two worlds step on two threads at once
   dThreadingImplementationID threading_ = nullptr;
-  int body_count_ = 0;
+  // what the world holds, in creation order (so that clear() leaves nothing behind)
+  std::vector<dBodyID> bodies_;
+  std::vector<dJointID> joints_;
 };
 
 }  // namespace mast

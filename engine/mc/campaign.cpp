@@ -296,12 +296,15 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
   };
   const int n_workers =
       static_cast<int>(std::min<std::int64_t>(std::max(1, opt.threads), opt.run_end - start));
+  // one RunSimulator (one Simulation, one ODE world) per worker, reused across its runs; each
+  // forked worker has its own copy of this one, untouched in the parent
+  RunSimulator runner(layout);
   if (n_workers <= 1) {
     for (std::int64_t i = start; i < opt.run_end; ++i)
-      if (!accept(i, simulate_run(*scenario, layout, opt.seed, i).line)) break;
+      if (!accept(i, runner.run(*scenario, opt.seed, i).line)) break;
   } else {
     run_worker_processes(n_workers, start, opt.run_end, [&](std::int64_t i) {
-      return simulate_run(*scenario, layout, opt.seed, i).line;
+      return runner.run(*scenario, opt.seed, i).line;
     }, accept);
   }
   std::fclose(f);

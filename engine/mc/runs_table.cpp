@@ -117,8 +117,8 @@ RunRow runs_csv_row(const RunsLayout& l, std::int64_t run, const DrawRecord& dra
   return r;
 }
 
-RunRow simulate_run(const Scenario& nominal, const RunsLayout& l, std::uint64_t campaign_seed,
-                    std::int64_t run) {
+RunRow RunSimulator::run(const Scenario& nominal, std::uint64_t campaign_seed, std::int64_t run) {
+  const RunsLayout& l = layout_;
   DrawRecord draws;
   std::shared_ptr<Scenario> sc;
   try {
@@ -126,18 +126,33 @@ RunRow simulate_run(const Scenario& nominal, const RunsLayout& l, std::uint64_t 
   } catch (const std::exception& e) {
     return runs_csv_row(l, run, draws, nullptr, McStatus::kNumericalFailure, e.what());
   }
-  std::unique_ptr<Simulation> sim;
+  // assemble: a new Simulation for the first run, then the same one re-targeted (its ODE world
+  // emptied and reused); an assembly that throws leaves no Simulation behind
   try {
-    sim = std::make_unique<Simulation>(sc);
-    sim->set_record_joint_loads(false);
-    sim->run_to_end();
-  } catch (const NumericalFailure& e) {
-    return runs_csv_row(l, run, draws, sim.get(), McStatus::kNumericalFailure, e.what());
+    if (sim_) {
+      sim_->reset(sc);
+    } else {
+      SimulationOptions o;
+      o.record_joint_loads = false;
+      sim_ = std::make_unique<Simulation>(sc, o);
+    }
   } catch (const std::exception& e) {
-    return runs_csv_row(l, run, draws, sim.get(), McStatus::kNumericalFailure, e.what());
+    sim_.reset();
+    return runs_csv_row(l, run, draws, nullptr, McStatus::kNumericalFailure, e.what());
   }
-  return runs_csv_row(l, run, draws, sim.get(),
-                      sim->stopped_by_collision() ? McStatus::kCollision : McStatus::kOk, "");
+  try {
+    sim_->run_to_end();
+  } catch (const std::exception& e) {
+    return runs_csv_row(l, run, draws, sim_.get(), McStatus::kNumericalFailure, e.what());
+  }
+  return runs_csv_row(l, run, draws, sim_.get(),
+                      sim_->stopped_by_collision() ? McStatus::kCollision : McStatus::kOk, "");
+}
+
+RunRow simulate_run(const Scenario& nominal, const RunsLayout& l, std::uint64_t campaign_seed,
+                    std::int64_t run) {
+  RunSimulator w(l);
+  return w.run(nominal, campaign_seed, run);
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {

@@ -11,6 +11,7 @@
 // upper stage at separation), P.tip_off_dps (|rate relative to the upper stage|, deg/s).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,9 +53,23 @@ struct RunRow {
 RunRow runs_csv_row(const RunsLayout& l, std::int64_t run, const DrawRecord& draws,
                     const Simulation* sim, McStatus status, const std::string& message);
 
-/// Draws run `run` of the campaign and simulates it without outputs (joint loads off): a
-/// numerical failure, an ODE error or a draw that breaks its rules is recorded as
-/// numerical_failure with its message.
+/// Simulates a campaign's runs one after another with one Simulation, so one ODE world and
+/// its buffers, reused across runs (one per worker). A run's row depends only on (nominal
+/// scenario, campaign seed, run), never on the runs simulated before it.
+class RunSimulator {
+ public:
+  explicit RunSimulator(const RunsLayout& l) : layout_(l) {}
+  /// Draws run `run` of the campaign and simulates it without outputs (joint loads off): a
+  /// numerical failure, an ODE error or a draw that breaks its rules is recorded as
+  /// numerical_failure with its message.
+  RunRow run(const Scenario& nominal, std::uint64_t campaign_seed, std::int64_t run);
+
+ private:
+  const RunsLayout& layout_;
+  std::unique_ptr<Simulation> sim_;
+};
+
+/// One run with a Simulation of its own (RunSimulator::run on a new RunSimulator).
 RunRow simulate_run(const Scenario& nominal, const RunsLayout& l, std::uint64_t campaign_seed,
                     std::int64_t run);
 

@@ -89,7 +89,7 @@ std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinema
     double d = gap;
     Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
     p.surface_exact = false;
-    if (gap < spec_.near_distance_m) {
+    if (!broad_phase_ || gap < spec_.near_distance_m) {
       const double exact = surface_distance(p.a, p.b, ka, kb, &pa, &pb);
       if (std::isfinite(exact)) d = exact, p.surface_exact = true;
     }

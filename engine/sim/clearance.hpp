@@ -96,6 +96,9 @@ class ClearanceMonitor {
   /// (newly flagged), in pair order.
   std::vector<int> update(double t_s, const std::vector<BodyKinematics>& k,
                           const FlybyRefiner& refine, const Vec3& ref_pos_eci_m = Vec3::Zero());
+  /// With the broad phase off (the brute-force baseline), GJK runs on every monitored pair at
+  /// every update. On by default; reset() keeps the setting.
+  void set_broad_phase(bool on) { broad_phase_ = on; }
   /// No monitored pair can touch within this time (conservative advancement), s.
   double safe_step_s() const { return safe_step_s_; }
   const std::vector<PairState>& pairs() const { return pairs_; }
@@ -111,6 +114,7 @@ class ClearanceMonitor {
   CollisionSpec spec_;
   std::vector<PairState> pairs_;
   double safe_step_s_ = std::numeric_limits<double>::infinity();
+  bool broad_phase_ = true;
   mutable long long narrow_checks_ = 0;
   mutable std::vector<PlacedShape> scratch_a_, scratch_b_;
 };

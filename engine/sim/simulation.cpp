@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/frames.hpp"
+#include "environment/gravity.hpp"
 #include "scenario/assembly.hpp"
 #include "sim/actuators.hpp"
 
@@ -57,8 +58,9 @@ const char* payload_phase_name(PayloadPhase p) {
   return "unknown";
 }
 
-Simulation::Simulation(std::shared_ptr<const Scenario> scenario)
+Simulation::Simulation(std::shared_ptr<const Scenario> scenario, SimulationOptions options)
     : scenario_(std::move(scenario)),
+      options_(options),
       ref_(scenario_->sim.gravity, scenario_->sim.step.reference_dt_s) {
   assemble();
 }
@@ -68,6 +70,12 @@ Simulation::~Simulation() = default;
 void Simulation::reset() {
   assemble();
   if (sampler_) sampler_(*this);
+}
+
+void Simulation::reset(std::shared_ptr<const Scenario> scenario) {
+  scenario_ = std::move(scenario);
+  ref_ = ReferenceOrbit(scenario_->sim.gravity, scenario_->sim.step.reference_dt_s);
+  reset();
 }
 
 void Simulation::set_sampler(std::function<void(const Simulation&)> f) {
@@ -92,7 +100,12 @@ void Simulation::schedule(double t_s, ActionKind kind, int body, int index) {
 void Simulation::assemble() {
   const Scenario& sc = *scenario_;
   groups_.clear();
-  world_ = std::make_unique<OdeWorld>();
+  // one ODE world for the Simulation's life (a campaign worker's runs reuse it), emptied here
+  if (world_ && !world_busy_)
+    world_->clear();
+  else
+    world_ = std::make_unique<OdeWorld>();
+  world_busy_ = true;
   bodies_.assign(1 + sc.payloads.size(), BodySlot{});
   payloads_.clear();
   payloads_.resize(1 + sc.payloads.size());
@@ -168,6 +181,7 @@ void Simulation::assemble() {
     geometry[b].radius_m = enclosing_radius(geometry[b].shapes, geometry[b].cog_body_m);
   }
   clearance_.reset(std::move(geometry), sc.collision);
+  clearance_.set_broad_phase(!options_.brute_force);
 
   // the AOCS timelines
   attitude_cmd_ = AttitudeCommand{};
@@ -183,11 +197,21 @@ void Simulation::assemble() {
     for (size_t i = 0; i < sc.aocs.orbit.size(); ++i)
       schedule(sc.aocs.orbit[i].t_s, ActionKind::kBurnStart, 0, static_cast<int>(i));
   }
+  // brute force: every attached payload on its fixed joint from t = 0 (no composite)
+  if (options_.brute_force) {
+    for (int b = 1; b < body_count(); ++b)
+      if (payloads_[b].phase == PayloadPhase::kComposite) {
+        start_window(b);
+        payloads_[b].early = true;
+      }
+    update_stack_mass();
+  }
   check_state(0.0);
   run_due_actions();
   finish_separations();
   host_ = HostSegment{};
   host_.s0 = host_.s1 = body_state_eci(0);
+  world_busy_ = false;
 }
 
 // --- host-driven mode ----------------------------------------------------------------------
@@ -295,6 +319,36 @@ void Simulation::prepare_kinematic_stage(double t0_s, double t1_s) {
   dBodySetAngularVel(g.ode_body, w.x(), w.y(), w.z());
 }
 
+void Simulation::update_stack_mass() {
+  stack_.members.assign(1, 0);
+  std::vector<MassProperties> parts{bodies_[0].own_mass};
+  for (int b = 1; b < body_count(); ++b) {
+    if (!payloads_[b].early) continue;
+    stack_.members.push_back(b);
+    parts.push_back(transform_mass_properties(
+        bodies_[b].own_mass, attached_placement(*scenario_->payloads[b - 1].attachment)));
+  }
+  stack_.mass = combine_mass_properties(parts);
+  stack_.inertial = make_inertial_params(stack_.mass);
+}
+
+void Simulation::update_stack_state() {
+  // the stack moves with the upper stage (its frame is the upper stage's)
+  const Group& us = groups_[0];
+  const Vec3 arm = us.state.quat_body_to_eci * (stack_.mass.cog_body_m - us.mass.cog_body_m);
+  stack_.state = us.state;
+  stack_.state.pos_m += arm;
+  stack_.state.vel_mps += (us.state.quat_body_to_eci * us.state.rate_body_radps).cross(arm);
+}
+
+const RigidState& Simulation::control_state() const {
+  return options_.brute_force ? stack_.state : groups_[0].state;
+}
+
+const InertialParams& Simulation::control_inertial() const {
+  return options_.brute_force ? stack_.inertial : groups_[0].inertial;
+}
+
 // --- queries -------------------------------------------------------------------------------
 
 const std::string& Simulation::body_name(int i) const {
@@ -390,10 +444,11 @@ double Simulation::next_stop_time(double t_limit) const {
   double t1 = std::min(t_limit, sim.t_end_s);
   if (!actions_.empty()) t1 = std::min(t1, actions_.begin()->t_s);
   t1 = std::min(t1, static_cast<double>(next_output_index_) * sim.output_dt_s);
-  if (ode_active()) {
-    // fine steps of separation_dt_s; near a stop, one step of up to 1.5 dt or two equal
-    // ones, so that no sliver of a step is left (ODE's constraint correction scales as 1/h)
-    const double dt = sim.step.separation_dt_s;
+  if (ode_active() || options_.brute_force) {
+    // fine steps of separation_dt_s (brute force: brute_force_dt_s throughout); near a stop,
+    // one step of up to 1.5 dt or two equal ones, so that no sliver of a step is left (ODE's
+    // constraint correction scales as 1/h)
+    const double dt = options_.brute_force ? options_.brute_force_dt_s : sim.step.separation_dt_s;
     const double rest = t1 - t_s_;
     if (rest <= 1.5 * dt) return t1;
     if (rest < 2.0 * dt) return t_s_ + 0.5 * rest;
@@ -430,8 +485,10 @@ void Simulation::step_with_limit(double t_limit) {
     if (t_s_ >= host_.t1_s) return;
     t_limit = std::min(t_limit, host_.t1_s);
   }
+  world_busy_ = true;
   const double t0 = t_s_;
   const double t1 = next_stop_time(t_limit);
+  if (options_.brute_force) update_stack_state();
   const double max_rot = scenario_->sim.step.max_rotation_per_substep_rad;
   // the controllers see the state at the step start (before the reference moves on)
   compute_aocs_loads(t1 - t0);
@@ -493,7 +550,7 @@ void Simulation::step_with_limit(double t_limit) {
     const ExternalLoads& loads = step_loads_[i];
     substeps_ += propagate_free_body(g.state, g.inertial, ref_, t0, t1, loads, max_rot);
   }
-  if (burn_ >= 0) burn_dv_achieved_ += thrust_eci_n_ * ((t1 - t0) / groups_[0].mass.mass_kg);
+  if (burn_ >= 0) burn_dv_achieved_ += thrust_eci_n_ * ((t1 - t0) / control_inertial().mass_kg);
   if (host_driven_) set_upper_stage_from_host(t1);
   t_s_ = t1;
   ++steps_;
@@ -506,6 +563,7 @@ void Simulation::step_with_limit(double t_limit) {
   const double dt_out = scenario_->sim.output_dt_s;
   const bool output_time = t_s_ >= static_cast<double>(next_output_index_) * dt_out;
   while (static_cast<double>(next_output_index_) * dt_out <= t_s_) ++next_output_index_;
+  world_busy_ = false;
   if ((output_time || finished()) && sampler_) sampler_(*this);
 }
 
@@ -513,9 +571,18 @@ void Simulation::apply_ode_forces(double t0, double t1) {
   const GravityField& grav = scenario_->sim.gravity;
   const Vec3 ref_pos = ref_.position_at(t0);
   // relative gravity at the start of the step (it is ~n^2 x: tiny over a short window)
+  const bool brute = options_.brute_force;
+  const Vec3 g_ref = gravity_accel(ref_pos, grav);
   for (Group& g : groups_) {
     if (!g.ode_body) continue;
-    const Vec3 f = g.mass.mass_kg * relative_gravity(ref_pos, g.state.pos_m, grav) + g.drag_eci_n;
+    // brute force: the stack's bodies all fall with the stack's CoG, as the composite does
+    const int lead = g.members.front();
+    const bool in_stack = brute && (lead == 0 || payloads_[lead].early);
+    const Vec3 at = in_stack ? stack_.state.pos_m : g.state.pos_m;
+    // g(r_ref + x) - g(r_ref), with g(r_ref) evaluated once for all bodies
+    const Vec3 g_rel = at.isZero(0.0) ? Vec3::Zero() : Vec3(gravity_accel(ref_pos + at, grav) - g_ref);
+    const Vec3 f = g.mass.mass_kg * g_rel +
+                   (brute && lead == 0 ? Vec3::Zero() : g.drag_eci_n);
     dBodyAddForce(g.ode_body, f.x(), f.y(), f.z());
   }
   const double h = t1 - t0;
@@ -523,8 +590,13 @@ void Simulation::apply_ode_forces(double t0, double t1) {
   if (us.ode_body) {
     const Vec3 tq = us.state.quat_body_to_eci * aocs_torque_body_nm_;
     dBodyAddTorque(us.ode_body, tq.x(), tq.y(), tq.z());
-    dBodyAddForce(us.ode_body, thrust_eci_n_.x(), thrust_eci_n_.y(), thrust_eci_n_.z());
     us.ode_torque_eci += tq;
+    if (brute) {
+      // the composite's loads act at its CoG
+      add_ode_force_at(us, thrust_eci_n_ + us.drag_eci_n, stack_.state.pos_m);
+    } else {
+      dBodyAddForce(us.ode_body, thrust_eci_n_.x(), thrust_eci_n_.y(), thrust_eci_n_.z());
+    }
   }
   for (int b = 1; b < body_count(); ++b) {
     PayloadRuntime& pr = payloads_[b];
@@ -630,7 +702,7 @@ void Simulation::after_ode_step(double /*t0*/, double t1) {
     const PayloadSpec& spec = scenario_->payloads[b - 1];
     Group& pg = groups_[bodies_[b].group];
     // joint loads: force on the payload and torque about its interface point, payload axes
-    if (record_joint_loads_) {
+    if (options_.record_joint_loads && !pr.early) {
       JointLoadSample s;
       s.t_s = t1;
       s.body = b;
@@ -653,7 +725,7 @@ void Simulation::after_ode_step(double /*t0*/, double t1) {
                              world_point(us, spec.attachment->point_us_m))
                                 .dot(axis);
       if (travel > spec.rail->length_m) {
-        dJointDestroy(pr.slider);
+        world_->remove_joint(pr.slider);
         pr.slider = nullptr;
         const double speed = (world_point_velocity(pg, spec.attachment->interface_payload_m) -
                               world_point_velocity(us, spec.attachment->point_us_m))
@@ -675,7 +747,13 @@ void Simulation::run_due_actions() {
     PayloadRuntime& pr = payloads_[a.body];
     switch (a.kind) {
       case ActionKind::kWindowStart:
-        if (pr.phase == PayloadPhase::kComposite) start_window(a.body);
+        if (pr.phase == PayloadPhase::kComposite) {
+          start_window(a.body);
+        } else if (pr.early) {
+          // brute force: already on its joint; it leaves the stack
+          pr.early = false;
+          update_stack_mass();
+        }
         break;
       case ActionKind::kCommand:
         if (pr.phase == PayloadPhase::kJointed)
@@ -759,8 +837,8 @@ void Simulation::update_ode_body(Group& g) {
   // joints on it (ODE keeps joint anchors relative to the body origin, which is its CoG)
   for (int b = 1; b < body_count(); ++b) {
     PayloadRuntime& pr = payloads_[b];
-    if (pr.fixed) dJointDestroy(pr.fixed);
-    if (pr.slider) dJointDestroy(pr.slider);
+    if (pr.fixed) world_->remove_joint(pr.fixed);
+    if (pr.slider) world_->remove_joint(pr.slider);
   }
   world_->remove_body(g.ode_body);
   g.ode_body = world_->add_body(g.state, g.inertial);
@@ -774,18 +852,12 @@ void Simulation::rebuild_joints() {
     PayloadRuntime& pr = payloads_[b];
     dBodyID pb = groups_[bodies_[b].group].ode_body;
     if (pr.fixed) {
-      pr.fixed = dJointCreateFixed(world_->id(), nullptr);
-      dJointAttach(pr.fixed, us, pb);
-      dJointSetFixed(pr.fixed);
-      dJointSetFeedback(pr.fixed, &pr.feedback);
+      pr.fixed = world_->add_fixed_joint(us, pb, &pr.feedback);
     }
     if (pr.slider) {
       const Vec3 axis =
           groups_[0].state.quat_body_to_eci * scenario_->payloads[b - 1].rail->axis_us;
-      pr.slider = dJointCreateSlider(world_->id(), nullptr);
-      dJointAttach(pr.slider, us, pb);
-      dJointSetSliderAxis(pr.slider, axis.x(), axis.y(), axis.z());
-      dJointSetFeedback(pr.slider, &pr.slider_feedback);
+      pr.slider = world_->add_slider_joint(us, pb, axis, &pr.slider_feedback);
     }
   }
 }
@@ -801,10 +873,7 @@ void Simulation::start_window(int b) {
   ensure_in_ode(pg);
   PayloadRuntime& pr = payloads_[b];
   pr.phase = PayloadPhase::kJointed;
-  pr.fixed = dJointCreateFixed(world_->id(), nullptr);
-  dJointAttach(pr.fixed, us.ode_body, pg.ode_body);
-  dJointSetFixed(pr.fixed);
-  dJointSetFeedback(pr.fixed, &pr.feedback);
+  pr.fixed = world_->add_fixed_joint(us.ode_body, pg.ode_body, &pr.feedback);
   pr.result.body = b;
 }
 
@@ -818,17 +887,14 @@ void Simulation::release(int b) {
   pr.result.attachment_drift_m = (world_point(pg, spec.attachment->interface_payload_m) -
                                   world_point(us, spec.attachment->point_us_m))
                                      .norm();
-  dJointDestroy(pr.fixed);
+  world_->remove_joint(pr.fixed);
   pr.fixed = nullptr;
   pr.phase = PayloadPhase::kReleased;
   add_event(EventKind::kJointDestroyed, b,
             "attachment drift " + fmt(pr.result.attachment_drift_m) + " m");
   if (spec.rail) {
     const Vec3 axis = us.state.quat_body_to_eci * spec.rail->axis_us;
-    pr.slider = dJointCreateSlider(world_->id(), nullptr);
-    dJointAttach(pr.slider, us.ode_body, pg.ode_body);
-    dJointSetSliderAxis(pr.slider, axis.x(), axis.y(), axis.z());
-    dJointSetFeedback(pr.slider, &pr.slider_feedback);
+    pr.slider = world_->add_slider_joint(us.ode_body, pg.ode_body, axis, &pr.slider_feedback);
   }
   const auto& specs = spec.separation.actuators;
   pr.actuators.assign(specs.size(), ActuatorRuntime{});
@@ -854,9 +920,17 @@ void Simulation::release(int b) {
 
 bool Simulation::command_separation(int b) {
   if (b <= 0 || b >= body_count()) return false;
+  world_busy_ = true;
   PayloadRuntime& pr = payloads_[b];
   if (pr.phase == PayloadPhase::kComposite) start_window(b);
-  if (pr.phase != PayloadPhase::kJointed) return false;
+  if (pr.phase != PayloadPhase::kJointed) {
+    world_busy_ = false;
+    return false;
+  }
+  if (pr.early) {
+    pr.early = false;
+    update_stack_mass();
+  }
   // the scheduled actions of this payload are void
   for (auto it = actions_.begin(); it != actions_.end();)
     it = (it->body == b && it->kind != ActionKind::kActuatorEnd) ? actions_.erase(it) : std::next(it);
@@ -864,6 +938,7 @@ bool Simulation::command_separation(int b) {
   release(b);
   pr.result.t_command_s = t_s_;
   finish_separations();
+  world_busy_ = false;
   return true;
 }
 
@@ -912,10 +987,10 @@ void Simulation::to_free_flight(int b) {
 }
 
 SensedState Simulation::sense() {
-  const Group& us = groups_[0];
+  const RigidState& us = control_state();
   const CartesianState ref = ref_.state();
-  SensedState s{us.state.quat_body_to_eci, us.state.rate_body_radps, ref.pos_m + us.state.pos_m,
-                ref.vel_mps + us.state.vel_mps};
+  SensedState s{us.quat_body_to_eci, us.rate_body_radps, ref.pos_m + us.pos_m,
+                ref.vel_mps + us.vel_mps};
   const AocsSpec& aocs = scenario_->aocs;
   if (aocs.attitude_noise_rad > 0.0 || aocs.rate_noise_radps > 0.0) {
     std::normal_distribution<double> n01(0.0, 1.0);
@@ -938,9 +1013,16 @@ void Simulation::compute_drag(double t_s) {
   for (Group& g : groups_) {
     if (g.members.empty()) continue;
     const int lead = g.members.front();
+    // brute force: a payload in the stack has no drag of its own, the stack has the
+    // composite's (at its CoG)
+    if (options_.brute_force && lead != 0 && payloads_[lead].early) {
+      g.drag_eci_n.setZero();
+      continue;
+    }
+    const RigidState& gs = options_.brute_force && lead == 0 ? stack_.state : g.state;
     const DragProperties& d = lead == 0 ? scenario_->upper_stage.drag : scenario_->payloads[lead - 1].drag;
-    const Vec3 r = ref.pos_m + g.state.pos_m;
-    const Vec3 v_rel = vel_wrt_atmosphere_eci_mps(r, ref.vel_mps + g.state.vel_mps, w_earth);
+    const Vec3 r = ref.pos_m + gs.pos_m;
+    const Vec3 v_rel = vel_wrt_atmosphere_eci_mps(r, ref.vel_mps + gs.vel_mps, w_earth);
     const double rho = density_kgpm3(scenario_->sim.atmosphere, r, t_s);
     g.drag_eci_n = -0.5 * rho * d.cd * d.area_m2 * v_rel.norm() * v_rel;
   }
@@ -949,17 +1031,17 @@ void Simulation::compute_drag(double t_s) {
 void Simulation::compute_aocs_loads(double hold_s) {
   // torque and thrust held over the coming step (zero-order hold)
   if (!scenario_->aocs.enabled) return;
-  const Group& us = groups_[0];
+  const RigidState& us = control_state();
   aocs_torque_body_nm_ = attitude_cmd_.mode == AttitudeMode::kCoast
                              ? Vec3::Zero()
                              : attitude_torque_nm(scenario_->aocs, attitude_cmd_, sense(),
-                                                  us.inertial.inertia_kgm2, hold_s);
+                                                  control_inertial().inertia_kgm2, hold_s);
   thrust_eci_n_.setZero();
   if (burn_ < 0) return;
   const OrbitCommand& cmd = scenario_->aocs.orbit[static_cast<size_t>(burn_)];
   const double f = scenario_->aocs.thrust_n;
   if (cmd.mode == OrbitMode::kBoost)
-    thrust_eci_n_ = f * (us.state.quat_body_to_eci * scenario_->aocs.engine_axis_body);
+    thrust_eci_n_ = f * (us.quat_body_to_eci * scenario_->aocs.engine_axis_body);
   else
     thrust_eci_n_ = f * burn_dir_eci_;
 }
@@ -981,7 +1063,7 @@ void Simulation::start_burn(int index) {
                         ? Vec3(dcm_lvlh_to_eci(us.pos_eci_m, us.vel_eci_mps) * cmd.dv_mps)
                         : cmd.dv_mps;
     burn_dir_eci_ = dv.normalized();
-    burn_end_s_ = t_s_ + dv.norm() * groups_[0].mass.mass_kg / f;
+    burn_end_s_ = t_s_ + dv.norm() * control_inertial().mass_kg / f;
     d << "delta-v " << fmt(dv.norm()) << " m/s, burn " << fmt(burn_end_s_ - t_s_) << " s";
   }
   schedule(burn_end_s_, ActionKind::kBurnEnd, 0, index);
@@ -1065,6 +1147,12 @@ void Simulation::check_state(double t_s) const {
   for (const Group& g : groups_) {
     if (g.members.empty()) continue;
     const RigidState& s = g.state;
+    // the common case first, without building a message (this runs every step)
+    if (s.pos_m.allFinite() && s.vel_mps.allFinite() && s.quat_body_to_eci.coeffs().allFinite() &&
+        s.rate_body_radps.allFinite() && s.pos_m.squaredNorm() <= kRunawayPos_m * kRunawayPos_m &&
+        s.vel_mps.squaredNorm() <= kRunawayVel_mps * kRunawayVel_mps &&
+        s.rate_body_radps.squaredNorm() <= kRunawayRate_radps * kRunawayRate_radps)
+      continue;
     const std::string& who = body_name(g.members.front());
     std::ostringstream what;
     if (!s.pos_m.allFinite() || !s.vel_mps.allFinite() ||

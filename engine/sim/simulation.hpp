@@ -78,16 +78,35 @@ struct SeparationResult {
   double attachment_drift_m = 0.0;
 };
 
+/// How a Simulation runs; not part of the scenario (the physical models are the same).
+struct SimulationOptions {
+  /// Record joint loads (joint_loads()); a campaign switches them off.
+  bool record_joint_loads = true;
+  /// The brute-force baseline (mast run --brute-force, issue 10): a fixed step of
+  /// brute_force_dt_s throughout (no coast steps, no conservative advancement), every attached
+  /// payload its own ODE body on its fixed joint from t = 0 (no composite), and every
+  /// monitored pair checked by GJK at every step (no broad phase). The models are the same:
+  /// gravity, drag, thrust and the AOCS act on the stack of the upper stage and the payloads
+  /// that would ride in its composite exactly as on the composite (its CoG, mass and inertia).
+  /// Joint loads are recorded from each payload's pre-separation window on, as normally.
+  bool brute_force = false;
+  double brute_force_dt_s = 1e-3;
+};
+
 class Simulation {
  public:
   /// Assembles the scenario at t = 0. The scenario must have passed the loader's validation.
-  explicit Simulation(std::shared_ptr<const Scenario> scenario);
+  explicit Simulation(std::shared_ptr<const Scenario> scenario, SimulationOptions options = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
   /// Back to t = 0, as just assembled.
   void reset();
+  /// Back to t = 0 with another (valid) scenario, e.g. a campaign's next run: the ODE world
+  /// and the buffers are reused; the result equals a new Simulation's bit for bit.
+  void reset(std::shared_ptr<const Scenario> scenario);
+  const SimulationOptions& options() const { return options_; }
   /// One step of the multi-rate policy (stops exactly on events, outputs and t_end).
   void step();
   /// Steps until t_s (clamped to t_end), landing exactly on it.
@@ -179,7 +198,7 @@ class Simulation {
   const ClearanceMonitor& clearance() const { return clearance_; }
 
   /// Whether to record joint loads (default true; a campaign switches them off).
-  void set_record_joint_loads(bool on) { record_joint_loads_ = on; }
+  void set_record_joint_loads(bool on) { options_.record_joint_loads = on; }
 
   /// Called at every output time and at the end. Set at t = 0, it is also called at once, so
   /// that the samples include the initial state; reset() calls it again at t = 0.
@@ -219,6 +238,18 @@ class Simulation {
     dJointFeedback slider_feedback{};
     std::vector<ActuatorRuntime> actuators;
     SeparationResult result;
+    // brute force: on its joint ahead of its window (it belongs to the stack, see stack_)
+    bool early = false;
+  };
+  // brute force: the upper stage and the payloads that would ride in its composite (a
+  // payload is on its joint ahead of its window), as one rigid body for the loads the
+  // composite carries; members[0] = 0, mass in the upper stage's frame, state derived from
+  // the upper stage's ODE body at the step start
+  struct Stack {
+    std::vector<int> members;
+    MassProperties mass;
+    InertialParams inertial;
+    RigidState state;
   };
   enum class ActionKind {
     kWindowStart,
@@ -239,6 +270,12 @@ class Simulation {
   };
 
   void assemble();
+  void update_stack_mass();
+  void update_stack_state();
+  // the rigid body the AOCS controls and thrust, drag and dv act on: the upper composite
+  // (group 0), or in brute force the stack
+  const RigidState& control_state() const;
+  const InertialParams& control_inertial() const;
   double next_stop_time(double t_limit) const;
   void step_with_limit(double t_limit);
   void schedule(double t_s, ActionKind kind, int body, int index = 0);
@@ -273,8 +310,13 @@ class Simulation {
   SensedState sense();
 
   std::shared_ptr<const Scenario> scenario_;
+  SimulationOptions options_;
   ReferenceOrbit ref_;
   std::unique_ptr<OdeWorld> world_;
+  // set while a step or hand-over runs: if an exception left it set, the world may hold
+  // anything and the next assembly starts a new one instead of clearing it
+  bool world_busy_ = false;
+  Stack stack_;
   std::vector<Group> groups_;
   std::vector<BodySlot> bodies_;
   std::vector<PayloadRuntime> payloads_;  // index = body index (0 unused)
@@ -284,7 +326,6 @@ class Simulation {
   double t_s_ = 0.0;
   std::int64_t steps_ = 0, ode_steps_ = 0, substeps_ = 0;
   int rectifications_ = 0;
-  bool record_joint_loads_ = true;
   std::vector<Event> events_;
   std::vector<SeparationResult> separation_results_;
   std::vector<JointLoadSample> joint_loads_;
