@@ -72,6 +72,14 @@ ojson in_child(const std::function<ojson()>& f) {
     getrusage(RUSAGE_CHILDREN, &children);
     j["peak_rss_kb"] = self.ru_maxrss;
     if (children.ru_maxrss > 0) j["workers_peak_rss_kb"] = children.ru_maxrss;
+    // CPU time of the case and its workers (user + system): a figure that other load on the
+    // machine inflates much less than the wall time
+    auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+    const double cpu = secs(self.ru_utime) + secs(self.ru_stime) + secs(children.ru_utime) +
+                       secs(children.ru_stime);
+    j["cpu_s"] = cpu;
+    if (j.contains("runs") && j["runs"].get<double>() > 1.0)
+      j["runs_per_cpu_s"] = j["runs"].get<double>() / cpu;
     const std::string s = j.dump();
     size_t off = 0;
     while (off < s.size()) {
@@ -92,7 +100,10 @@ ojson in_child(const std::function<ojson()>& f) {
   int status = 0;
   waitpid(pid, &status, 0);
   if (s.empty()) return {{"error", "the case's process died"}};
-  return ojson::parse(s);
+  ojson j = ojson::parse(s);
+  double l[1] = {0};
+  if (getloadavg(l, 1) > 0) j["load_average_1min_after"] = l[0];  // other work on the machine
+  return j;
 }
 
 // --- scenarios --------------------------------------------------------------------------------
@@ -443,9 +454,9 @@ void print_row(const ojson& c) {
     return;
   }
   auto num = [&](const char* k) { return c.contains(k) ? c[k].get<double>() : NAN; };
-  std::printf("%-34s %6.0f %6.0f %5.0f %10.3f %10.1f %11.0f %9.2f %11.0f %9.1f %9.1f\n",
+  std::printf("%-34s %6.0f %6.0f %5.0f %10.3f %10.1f %9.1f %11.0f %9.2f %11.0f %7.1f %7.1f\n",
               c["case"].get<std::string>().c_str(), num("bodies"), num("runs"), num("workers"),
-              num("wall_s"), num("runs_per_s"), num("steps"), num("us_per_step"),
+              num("wall_s"), num("runs_per_s"), num("runs_per_cpu_s"), num("steps"), num("us_per_step"),
               num("real_time_factor"), num("peak_rss_kb") / 1024.0,
               num("workers_peak_rss_kb") / 1024.0);
 }
@@ -486,8 +497,9 @@ int main(int argc, char** argv) {
   results["host"] = {{"cores", sysconf(_SC_NPROCESSORS_ONLN)}, {"load_average_1min_at_start", load_average()}};
   results["quick"] = quick;
   ojson cases = ojson::array();
-  std::printf("%-34s %6s %6s %5s %10s %10s %11s %9s %11s %9s %9s\n", "case", "bodies", "runs",
-              "wrk", "wall_s", "runs/s", "steps", "us/step", "rt_factor", "rss_MB", "wrk_MB");
+  std::printf("%-34s %6s %6s %5s %10s %10s %9s %11s %9s %11s %7s %7s\n", "case", "bodies", "runs",
+              "wrk", "wall_s", "runs/s", "runs/cpu", "steps", "us/step", "rt_factor", "rss_MB",
+              "wrk_MB");
   auto add = [&](ojson c) {
     print_row(c);
     std::fflush(stdout);
@@ -527,7 +539,15 @@ int main(int argc, char** argv) {
       memory.push_back(c);
     }
 
-  for (ojson& c : in_child([] { return ojson{{"blocks", building_blocks()}}; })["blocks"]) add(c);
+  const ojson blocks = in_child([] {
+    ojson j;
+    j["blocks"] = building_blocks();
+    return j;
+  });
+  if (blocks.contains("blocks"))
+    for (const ojson& c : blocks["blocks"]) add(c);
+  else
+    add(blocks);
 
   const ojson coll = in_child(collision_case);
   std::printf("\ncollision checking on vega_ssms (beyond the same run without geometry): broad phase on "

@@ -80,6 +80,17 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// the columns campaign_summary_json reads (besides run, seed, status): the summary of a large
+// campaign reads only these (its memory is then ~8 bytes per pair and run, not the whole text)
+bool summary_column(const std::string& name) {
+  static const char* const kFixed[] = {"inertia_rejections", "other_rejections", "any_geometry",
+                                       "any_constant_spheres", "any_growing_spheres", "any_flyby"};
+  for (const char* f : kFixed)
+    if (name == f) return true;
+  return ends_with(name, ".min_surface_m") || ends_with(name, ".sep_vel_mps") ||
+         ends_with(name, ".tip_off_dps");
+}
+
 // Runs [start, end) on n worker processes (worker w takes start + w, start + w + n, ...),
 // each sending its rows over a pipe; deliver(run, line) is called in the parent as rows
 // arrive; deliver returns false to stop (the workers are then ended). Processes rather than threads: every ODE world of one process steps through ODE's one
@@ -317,7 +328,7 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
     throw std::runtime_error("runs " + std::to_string(next_write) + ".." +
                              std::to_string(opt.run_end - 1) + " were not completed");
 
-  const RunsTable t = read_runs_csv(runs_path.string());
+  const RunsTable t = read_runs_csv_columns(runs_path.string(), summary_column);
   write_file_atomically((dir / "mc_summary.json").string(),
                         campaign_summary_json(t, info, dir.string()));
   return prog;
@@ -498,7 +509,7 @@ std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::st
   const fs::path dir(out_dir);
   write_file_atomically((dir / "campaign.json").string(), campaign_json(merged));
   write_file_atomically((dir / "runs.csv").string(), text);
-  const RunsTable t = read_runs_csv((dir / "runs.csv").string());
+  const RunsTable t = read_runs_csv_columns((dir / "runs.csv").string(), summary_column);
   write_file_atomically((dir / "mc_summary.json").string(),
                         campaign_summary_json(t, merged, out_dir));
   return static_cast<std::int64_t>(lines.size());

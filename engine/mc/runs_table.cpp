@@ -196,4 +196,39 @@ RunsTable read_runs_csv(const std::string& path) {
   return t;
 }
 
+RunsTable read_runs_csv_columns(const std::string& path,
+                                const std::function<bool(const std::string&)>& keep) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  RunsTable t;
+  std::vector<size_t> cols;
+  size_t n_fields = 0;
+  std::string line;
+  bool header = true;
+  std::uint64_t pos = 0;
+  while (std::getline(in, line)) {
+    if (in.eof()) break;  // no newline: a truncated last line
+    pos += line.size() + 1;
+    std::vector<std::string> fields = split_csv_line(line);
+    if (header) {
+      n_fields = fields.size();
+      for (size_t c = 0; c < fields.size(); ++c)
+        if (c < 3 || keep(fields[c])) {
+          cols.push_back(c);
+          t.header.push_back(fields[c]);
+        }
+      header = false;
+    } else {
+      if (fields.size() != n_fields) break;  // a damaged row: keep what is before
+      std::vector<std::string> row;
+      row.reserve(cols.size());
+      for (size_t c : cols) row.push_back(std::move(fields[c]));
+      t.rows.push_back(std::move(row));
+    }
+    t.complete_bytes = pos;
+  }
+  if (header) throw std::runtime_error(path + " has no header line");
+  return t;
+}
+
 }  // namespace mast

@@ -11,6 +11,7 @@
 // upper stage at separation), P.tip_off_dps (|rate relative to the upper stage|, deg/s).
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -86,6 +87,12 @@ struct RunsTable {
 /// number of fields (a truncated last line is dropped). Throws std::runtime_error if the file
 /// cannot be read or has no header.
 RunsTable read_runs_csv(const std::string& path);
+/// The same, streamed, keeping only the columns run, seed, status and those for which
+/// keep(name) is true (header and rows hold those only; lines stays empty): what a summary of
+/// a large campaign needs without holding its whole text (bench: 1000 vega_ssms rows are
+/// ~19 MB of text and ~70 MB as fields).
+RunsTable read_runs_csv_columns(const std::string& path,
+                                const std::function<bool(const std::string&)>& keep);
 /// Splits a line on commas.
 std::vector<std::string> split_csv_line(const std::string& line);
 
