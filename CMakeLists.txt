@@ -23,7 +23,17 @@ set(MAST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conve
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/mast/version.hpp @ONLY)
 
 file(GLOB_RECURSE MAST_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
-add_library(mast_objects OBJECT ${MAST_ENGINE_SOURCES})
+# the visual report's page template, embedded in the library (engine/report/template/)
+set(MAST_REPORT_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/engine/report/template)
+set(MAST_REPORT_TEMPLATE_CPP ${CMAKE_BINARY_DIR}/generated/report_template.cpp)
+add_custom_command(OUTPUT ${MAST_REPORT_TEMPLATE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${MAST_REPORT_TEMPLATE_DIR} -DOUT=${MAST_REPORT_TEMPLATE_CPP}
+          -P ${CMAKE_SOURCE_DIR}/engine/report/embed_template.cmake
+  DEPENDS ${MAST_REPORT_TEMPLATE_DIR}/report.html ${MAST_REPORT_TEMPLATE_DIR}/report.css
+          ${MAST_REPORT_TEMPLATE_DIR}/report.js ${CMAKE_SOURCE_DIR}/engine/report/embed_template.cmake
+  COMMENT "Embedding the report template" VERBATIM)
+set_source_files_properties(${MAST_REPORT_TEMPLATE_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+add_library(mast_objects OBJECT ${MAST_ENGINE_SOURCES} ${MAST_REPORT_TEMPLATE_CPP})
 target_include_directories(mast_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/engine>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "core/errors.hpp"
 #include "mc/campaign.hpp"
+#include "output/geometry_json.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
@@ -307,6 +308,7 @@ int cmd_replay(const std::vector<std::string>& args) {
       write_file_atomically((out / "separations.csv").string(), separations_csv(*sim));
       write_file_atomically((out / "joint_loads.csv").string(), joint_loads_csv(*sim));
       write_file_atomically((out / "summary.json").string(), summary_json(*sim, ri));
+      write_file_atomically((out / "geometry.json").string(), geometry_json(*sim));
     }
     if (!quiet)
       std::printf("run %lld of %s (seed %llu): %s at %g s; outputs in %s\n", *run,

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "core/errors.hpp"
+#include "output/geometry_json.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
@@ -19,7 +20,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: mast run SCENARIO [--out DIR] [--t-end S] [--fail-on-collision] [--brute-force]\n"
-    "                [--quiet]\n"
+    "                [--report] [--quiet]\n"
     "\n"
     "Runs a scenario to its end time and writes, in DIR (default out/<scenario file name>):\n"
     "  summary.json    status, times, steps, final ECI state and elements per body, events\n"
@@ -32,12 +33,14 @@ constexpr const char* kHelp =
     "  pairs.csv       monitored pairs below the report distance: CoG and surface distance,\n"
     "                  range rate, collision flags (1 geometry, 2 constant spheres, 4 growing\n"
     "                  spheres, 8 close fly-by)\n"
+    "  geometry.json   every body's shapes, CoG and collision-sphere radius (for mast report)\n"
     "\n"
     "  --t-end S             stop at S seconds instead of the scenario's end time\n"
     "  --fail-on-collision   exit 1 when any pair collided (geometry or collision spheres)\n"
     "  --brute-force         the benchmark baseline: a fixed 1 ms step throughout, every\n"
     "                        payload an ODE body on its fixed joint from t = 0, every pair\n"
     "                        checked every step (same models; slow: docs/performance.md)\n"
+    "  --report              also write report.html (as mast report DIR does)\n"
     "\n"
     "A geometric collision stops the run (status \"collision\" in summary.json) unless the\n"
     "scenario sets /collision/continue_after_collision.\n"
@@ -52,6 +55,7 @@ struct RunArgs {
   bool quiet = false;
   bool fail_on_collision = false;
   bool brute_force = false;
+  bool report = false;
   std::optional<double> t_end_s;
 };
 
@@ -67,6 +71,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       r.fail_on_collision = true;
     } else if (a == "--brute-force") {
       r.brute_force = true;
+    } else if (a == "--report") {
+      r.report = true;
     } else if (a == "--t-end" && i + 1 < args.size()) {
       char* end = nullptr;
       const double t = std::strtod(args[++i].c_str(), &end);
@@ -149,6 +155,7 @@ int cmd_run(const std::vector<std::string>& args) {
       write_file_atomically((dir / "separations.csv").string(), separations_csv(*sim));
       write_file_atomically((dir / "joint_loads.csv").string(), joint_loads_csv(*sim));
       write_file_atomically((dir / "summary.json").string(), summary_json(*sim, info));
+      write_file_atomically((dir / "geometry.json").string(), geometry_json(*sim));
     }
     if (info.status == RunStatus::kNumericalFailure) {
       std::fprintf(stderr, "mast run: numerical failure: %s\n", info.message.c_str());
@@ -170,6 +177,7 @@ int cmd_run(const std::vector<std::string>& args) {
       std::printf("  %zu events, %d pairs with collision flags; outputs in %s\n",
                   sim->events().size(), collided, ra->out_dir.c_str());
     }
+    if (ra->report && write_report_for(ra->out_dir, ra->quiet) != kOk) return kInvalidInput;
     if (ra->fail_on_collision && collided > 0) return kCollision;
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "mast run: %s\n", e.what());

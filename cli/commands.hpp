@@ -14,6 +14,10 @@ enum Exit : int { kOk = 0, kCollision = 1, kInvalidInput = 2, kNumericalFailure 
 
 int cmd_check(const std::vector<std::string>& args);
 int cmd_run(const std::vector<std::string>& args);
+int cmd_report(const std::vector<std::string>& args);
+/// Writes DIR/report.html with the default options (mast run --report); prints the path and
+/// size unless quiet, or the error. Returns kOk or kInvalidInput.
+int write_report_for(const std::string& dir, bool quiet);
 
 /// Prints the assembled upper stage and the routing table of a valid scenario (mast check).
 void print_assembly(const Scenario& sc);

@@ -18,10 +18,13 @@ constexpr const char* kUsage =
     "commands:\n"
     "  check SCENARIO            validate a scenario file; print every error (exit 2) or ok\n"
     "  run SCENARIO [--out DIR]  run a scenario; write summary.json, trajectory.csv, events.csv\n"
+    "     [--report]             ... and report.html\n"
     "  mc SCENARIO --runs N      Monte Carlo campaign of the scenario's dispersions\n"
     "     [--seed S] [--threads T] [--out DIR] [--runs-range A:B] [--resume] [--quiet]\n"
     "  replay DIR --run K        re-run run K of a campaign alone with full outputs\n"
     "  merge DIR1 DIR2 ... --out DIR  merge campaign shards (disjoint run ranges)\n"
+    "  report DIR                write DIR/report.html: 3D playback, plots, tables of a run\n"
+    "                            or histograms of a Monte Carlo campaign\n"
     "\n"
     "  mast <command> --help     help for one command\n"
     "  mast --version            print the version\n"
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
   if (cmd == "mc") return mast::cli::cmd_mc(args);
   if (cmd == "replay") return mast::cli::cmd_replay(args);
   if (cmd == "merge") return mast::cli::cmd_merge(args);
+  if (cmd == "report") return mast::cli::cmd_report(args);
   std::fprintf(stderr, "mast: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
   return mast::cli::kUsage;
 }

@@ -1,0 +1,92 @@
+#include "report/csv_reader.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace mast::report {
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> split_csv_record(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(std::move(field));
+      field.clear();
+    } else if (c != '\r') {
+      field += c;
+    }
+  }
+  out.push_back(std::move(field));
+  return out;
+}
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  CsvTable t;
+  std::size_t pos = 0, line_no = 0;
+  bool header = true;
+  while (pos < text.size()) {
+    // a record ends at a newline outside quotes
+    std::size_t end = pos;
+    bool quoted = false;
+    while (end < text.size() && (quoted || text[end] != '\n')) {
+      if (text[end] == '"') quoted = !quoted;
+      ++end;
+    }
+    ++line_no;
+    if (end == text.size()) break;  // no newline: a truncated last record
+    std::vector<std::string> fields = split_csv_record(text.substr(pos, end - pos));
+    pos = end + 1;
+    if (header) {
+      t.header = std::move(fields);
+      header = false;
+      continue;
+    }
+    if (fields.size() != t.header.size())
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " +
+                               std::to_string(fields.size()) + " fields, the header has " +
+                               std::to_string(t.header.size()));
+    t.rows.push_back(std::move(fields));
+  }
+  if (header) throw std::runtime_error(path + " has no header line");
+  return t;
+}
+
+double csv_number(const std::string& field, const std::string& path, std::size_t line,
+                  const std::string& column) {
+  char* end = nullptr;
+  const double v = std::strtod(field.c_str(), &end);
+  if (field.empty() || end != field.c_str() + field.size())
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": column " + column +
+                             ": not a number: '" + field + "'");
+  return v;
+}
+
+}  // namespace mast::report
