@@ -7,9 +7,11 @@ OUT ?= out/$(basename $(notdir $(SCENARIO)))
 
 # Debian 12 packages the build needs (checked with dpkg, installed only when missing).
 DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev \
-            nlohmann-json3-dev doctest-dev
+            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js
+# what `make test-browser` needs on top (headless Chromium opens the reports)
+BROWSER_PKGS := chromium python3
 
-.PHONY: all deps configure build test test-asan run bench bench-quick clean
+.PHONY: all deps configure build test test-asan test-browser run bench bench-quick clean
 
 all: build
 
@@ -45,7 +47,13 @@ test-asan: deps
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 ./mast_tests
 
 run: build
-	$(BUILD_DIR)/mast run $(SCENARIO) --out $(OUT)
+	$(BUILD_DIR)/mast run $(SCENARIO) --out $(OUT) --report
+
+# the visual report in headless Chromium: the reports of vega_ssms, collision_case and a small
+# campaign, their self-tests (#selftest) and screenshots in $(BUILD_DIR)/browser
+test-browser: build
+	@$(MAKE) --no-print-directory deps DEB_PKGS="$(BROWSER_PKGS)"
+	python3 test/browser/run_browser_tests.py --mast $(BUILD_DIR)/mast --source . --out $(BUILD_DIR)/browser
 
 # every figure of docs/performance.md, with the brute-force baseline (~15 min on 2 free cores);
 # writes bench/results.json

@@ -676,6 +676,12 @@
       ds('growing spheres', xy(p.grow, pos), '#6b7280', { borderDash: [6, 3] }),
       ds('contact threshold', [{ x: p.t[0], y: thr }, { x: tEnd, y: thr }], '#9ca3af', { borderDash: [2, 3], borderWidth: 1 })
     ];
+    // the clearance monitor's minima (found at its own steps, between the output samples)
+    var mins = [{ x: p.summary.t_min_surface_distance_s, y: pos(p.summary.min_surface_distance_m) }];
+    if (p.summary.flyby_refined_time_s !== undefined)
+      mins.push({ x: p.summary.flyby_refined_time_s, y: pos(p.summary.flyby_refined_min_distance_m) });
+    R.chDist.data.datasets.push(ds('minimum surface distance (clearance monitor)', mins, '#f59e0b',
+      { showLine: false, pointRadius: 5, pointStyle: 'triangle', borderColor: '#b45309' }));
     R.chDist.options.plugins.title.text = 'Distance ' + D.bodies[p.a].name + ' / ' + D.bodies[p.b].name;
     R.chDist.options.scales.y.min = floor;
     R.chVel.data.datasets = [
