@@ -814,7 +814,7 @@
   function mcPage() {
     $('mc-page').hidden = false;
     var S = D.summary, runs = S.runs || {};
-    $('title').textContent = D.scenario + ' \u2014 Monte Carlo';
+    $('title').textContent = String(D.scenario).replace(/^.*\//, '').replace(/\.json$/, '') + ' \u2014 Monte Carlo';
     var badge = $('status-badge'), anyc = (S.collision_probability || {}).any_collision || {};
     badge.textContent = (anyc.runs || 0) + ' of ' + (anyc.of || 0) + ' runs collided';
     badge.className = 'badge ' + ((anyc.runs || 0) > 0 ? 'bad' : 'ok');
