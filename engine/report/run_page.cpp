@@ -138,6 +138,12 @@ Trajectory read_trajectory(const fs::path& path, const std::vector<std::string>&
     tr.quat[b].back() = Quat(f(8), f(9), f(10), f(11)).normalized();
   }
   if (tr.t_s.empty()) throw std::runtime_error(p + ": no samples");
+  // a run that failed may have stopped in the middle of a sample: drop that sample
+  if (std::find(seen.begin(), seen.end(), 0) != seen.end() && tr.t_s.size() > 1) {
+    tr.t_s.pop_back();
+    for (std::size_t k = 0; k < nb; ++k) tr.pos[k].pop_back(), tr.vel[k].pop_back(), tr.quat[k].pop_back();
+    return tr;
+  }
   close_sample();
   return tr;
 }

@@ -255,6 +255,35 @@ TEST_CASE("missing inputs are clear errors") {
   CHECK(!fs::exists(dir / "report.html"));
 }
 
+TEST_CASE("a trajectory cut in the middle of a sample (a failed run) loses only that sample") {
+  const fs::path dir = mast::test::fresh_dir("report/cut");
+  run_to("collision_case.json", dir);
+  // drop the last row: the final sample misses one body
+  std::string traj = mast::test::read_text(dir / "trajectory.csv");
+  traj.pop_back();
+  traj.erase(traj.rfind('\n') + 1);
+  mast::test::write_text(dir / "trajectory.csv", traj);
+  report::ReportOptions opt;
+  opt.js_dir = fake_js_dir(dir / "js").string();
+  report::write_report(dir.string(), opt);
+  const json d = page_data(mast::test::read_text(dir / "report.html"));
+  const Csv csv = read_traj(dir / "trajectory.csv");
+  CHECK(d["t_end_s"].get<double>() == doctest::Approx(csv.t[csv.t.size() - 2]));
+  // a body missing in the middle is an error naming the body and the time
+  traj.insert(traj.find('\n') + 1, "0,upper_stage,7178137.931381,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  const std::size_t second = traj.find("\n1,");
+  REQUIRE(second != std::string::npos);
+  mast::test::write_text(dir / "trajectory.csv", traj);
+  CHECK_NOTHROW(report::write_report(dir.string(), opt));  // a repeated row overwrites
+  std::string gap = mast::test::read_text(dir / "trajectory.csv");
+  const std::size_t row = gap.find("\n1,mini_sat,");
+  REQUIRE(row != std::string::npos);
+  gap.erase(row + 1, gap.find('\n', row + 1) - row);
+  mast::test::write_text(dir / "trajectory.csv", gap);
+  CHECK_THROWS_WITH(report::write_report(dir.string(), opt),
+                    doctest::Contains("body mini_sat has no row at t = 1"));
+}
+
 TEST_CASE("split_csv_record undoes the quoting of the run outputs") {
   using report::split_csv_record;
   CHECK(split_csv_record("a,b,,c") == std::vector<std::string>{"a", "b", "", "c"});
