@@ -82,7 +82,7 @@ struct Trajectory {
 };
 
 Trajectory read_trajectory(const fs::path& path, const std::vector<std::string>& names) {
-  const CsvTable csv = read_csv(path.string());
+  CsvStream csv(path.string());
   const std::string p = path.string();
   const char* cols[] = {"t_s",           "body",          "pos_eci_x_m",        "pos_eci_y_m",
                         "pos_eci_z_m",   "vel_eci_x_mps", "vel_eci_y_mps",      "vel_eci_z_mps",
@@ -107,9 +107,9 @@ Trajectory read_trajectory(const fs::path& path, const std::vector<std::string>&
         throw std::runtime_error(p + ": body " + names[b] + " has no row at t = " +
                                  std::to_string(tr.t_s.back()) + " s");
   };
-  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
-    const auto& row = csv.rows[r];
-    const std::size_t line = r + 2;
+  std::vector<std::string> row;
+  while (csv.next(row)) {
+    const std::size_t line = csv.line();
     auto f = [&](int k) { return csv_number(row[static_cast<std::size_t>(c[k])], p, line, cols[k]); };
     const double t = f(0);
     const auto it = index.find(row[static_cast<std::size_t>(c[1])]);
