@@ -255,7 +255,16 @@
       R.scene.add(group);
       var label = el('div', null, b.name);
       $('labels').appendChild(label);
-      R.objects.push({ body: b, group: group, materials: materials, sphere: sphere, label: label,
+      var trail = null;
+      if (i > 0) {
+        var tg = new THREE.BufferGeometry();
+        tg.setAttribute('position', new THREE.Float32BufferAttribute(new Array(3 * 2000).fill(0), 3));
+        trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: color, transparent: true, opacity: 0.7 }));
+        trail.frustumCulled = false;
+        trail.visible = false;
+        R.scene.add(trail);
+      }
+      R.objects.push({ body: b, group: group, materials: materials, sphere: sphere, label: label, trail: trail,
                        baseColor: i === 0 ? null : color, pos: new THREE.Vector3(), quat: new THREE.Quaternion() });
     });
     // markers: every body stays visible as a dot when it is far
@@ -275,6 +284,50 @@
     // the largest extent of the upper stage, for camera distances
     var us = D.bodies[0];
     R.stageRadius = Math.max(1.0, us.collision_radius_m || 1.0);
+  }
+
+  // position of body i at time t in the view frame (trails)
+  var trQ = new THREE.Quaternion(), trUs = new THREE.Quaternion(), trView = new THREE.Quaternion(), trL = new THREE.Quaternion();
+  function viewPosition(i, t, out) {
+    interpQuat(D.frame.t, D.frame.q_us, t, trUs);
+    if (R.frameName === 'stage') trView.copy(trUs).inverse();
+    else if (R.frameName === 'lvlh') { interpQuat(D.frame.t, D.frame.q_lvlh, t, trL); trView.copy(trL).inverse(); }
+    else trView.set(0, 0, 0, 1);
+    var tr = D.tracks[i];
+    if (tr.attached && (!tr.free || t <= tr.t_switch_s)) {
+      interpTrack(tr.attached, t, out, trQ);
+      out.applyQuaternion(trUs);
+    } else {
+      interpTrack(tr.free, t, out, trQ);
+    }
+    return out.applyQuaternion(trView);
+  }
+  function updateTrails() {
+    var on = $('trails').checked;
+    R.objects.forEach(function (o, i) {
+      if (!o.trail) return;
+      var b = o.body, tr = D.tracks[i];
+      var t0 = b.t_command_s === null ? Infinity : (b.t_free_s === 0 ? D.t_start_s : b.t_command_s);
+      if (!on || R.t <= t0) { o.trail.visible = false; return; }
+      var times = [t0];
+      [tr.attached, tr.free].forEach(function (part) {
+        if (part) part.t.forEach(function (x) { if (x > t0 && x < R.t) times.push(x); });
+      });
+      times.sort(function (a, c) { return a - c; });
+      times.push(R.t);
+      var attr = o.trail.geometry.attributes.position, n = Math.min(times.length, attr.count), v = new THREE.Vector3();
+      var step = times.length / n;
+      for (var k = 0; k < n; k++) {
+        viewPosition(i, times[Math.min(times.length - 1, Math.round(k * step))], v);
+        attr.setXYZ(k, v.x, v.y, v.z);
+      }
+      viewPosition(i, R.t, v);
+      attr.setXYZ(n - 1, v.x, v.y, v.z);
+      attr.needsUpdate = true;
+      o.trail.geometry.setDrawRange(0, n);
+      o.trail.geometry.computeBoundingSphere();
+      o.trail.visible = true;
+    });
   }
 
   // pose of every body at time t, in the view frame (origin: the upper stage's CoG)
@@ -396,6 +449,7 @@
     markerPos.needsUpdate = true;
     if (R.follow >= 0) R.target = R.objects[R.follow].pos.clone();
     if ($('auto-fit').checked) fitAll();
+    updateTrails();
     R.axes.scale.setScalar(R.stageRadius * 1.5);
     R.axes.quaternion.set(0, 0, 0, 1);
     // phases for the info box
@@ -477,7 +531,10 @@
       var dt = (now - last) / 1000;
       last = now;
       var speed = parseFloat($('speed').value);
-      // slow down around events so that the separations can be seen
+      // real time around separations, contacts and flags, so that they can be seen
+      if ($('slow-events').checked && speed > 1)
+        for (var k = 0; k < R.slowTimes.length; k++)
+          if (R.t > R.slowTimes[k] - 1 && R.t < R.slowTimes[k] + 5) { speed = 1; break; }
       setTime(R.t + dt * speed);
       if (R.t >= D.t_end_s) { play(false); return; }
       requestAnimationFrame(frame);
@@ -509,6 +566,14 @@
       });
     });
     R.jumpTimes.sort(function (a, b) { return a - b; });
+    R.slowTimes = [];
+    D.events.forEach(function (e) {
+      if (['separation_command', 'free_flight', 'rail_exit', 'collision'].indexOf(e.event) >= 0) R.slowTimes.push(e.t_s);
+    });
+    (D.pair_table || []).forEach(function (p) {
+      var ft = p.first_flag_time_s || {};
+      for (var k in ft) R.slowTimes.push(ft[k]);
+    });
     $('time').addEventListener('input', function () {
       play(false);
       setTime(D.t_start_s + parseFloat(this.value) / 100000 * span, true);
@@ -548,7 +613,7 @@
       updateView();
     });
     $('fit').addEventListener('click', function () { fitAll(); updateView(); });
-    ['show-labels', 'show-spheres', 'auto-fit'].forEach(function (id) { $(id).addEventListener('change', updateView); });
+    ['show-labels', 'show-spheres', 'auto-fit', 'trails'].forEach(function (id) { $(id).addEventListener('change', updateView); });
     // mouse: orbit about the target, wheel zoom, shift / right drag pan
     var canvas = $('view'), drag = null;
     canvas.addEventListener('contextmenu', function (e) { e.preventDefault(); });
@@ -806,6 +871,7 @@
     if (hash.zoom === 'min') $('zoom-min').click();
     if (hash.zoom === 'flag') $('zoom-flag').click();
     if (hash.zoom !== 'min' && hash.zoom !== 'flag' || hash.t !== undefined) setTime(hash.t !== undefined ? parseFloat(hash.t) : D.t_start_s);
+    if (hash.trails) { $('trails').checked = true; updateView(); }
     if (hash.fit) { fitAll(); updateView(); }
   }
 
@@ -904,6 +970,13 @@
         var blank = [];
         CAMERAS.forEach(function (c) { setCamera(c.id, false); setTime(t0); if (canvasStats().non_background === 0) blank.push(c.id); });
         v.checks.cameras = { presets: CAMERAS.length, blank: blank, ok: blank.length === 0 };
+        // trails at the end: one per payload that separated (or flew free)
+        $('trails').checked = true;
+        setTime(t1);
+        var moving = D.bodies.filter(function (b) { return b.role !== 'upper_stage' && b.t_command_s !== null || b.t_free_s === 0; }).length;
+        var shown = R.objects.filter(function (o) { return o.trail && o.trail.visible && o.trail.geometry.drawRange.count >= 2; }).length;
+        v.checks.trails = { expected: moving, shown: shown, ok: shown === moving };
+        $('trails').checked = false;
         setCamera(hash.camera || 'iso', false);
         setTime(hash.t !== undefined ? parseFloat(hash.t) : t0);
       }
