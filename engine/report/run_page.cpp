@@ -542,6 +542,14 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     table.push_back(*in.entry);
   }
   page["pair_table"] = table;
+  // the closest approach between payloads and of a payload to the upper stage
+  const Interest* closest[2] = {nullptr, nullptr};
+  for (const Interest& in : interest) {
+    const int k = (in.a == 0 || in.b == 0) ? 1 : 0;
+    if (!closest[k] || in.min_surface < closest[k]->min_surface) closest[k] = &in;
+  }
+  page["closest"] = {{"payloads", closest[0] ? *closest[0]->entry : json(nullptr)},
+                     {"stage", closest[1] ? *closest[1]->entry : json(nullptr)}};
   page["pairs_monitored"] = pairs_summary.size();
 
   PoseTolerance tol = opt.tolerance;

@@ -86,7 +86,7 @@ def view_fragment(run_dir):
         s = json.load(f)
     for e in s.get("events", []):
         if e["event"] == "collision":
-            return "t=%.3f&follow=%s&zoom=flag" % (e["t_s"], e["body"])
+            return "t=%.6f&follow=%s&zoom=flag" % (e["t_s"], e["body"])
     pairs = s.get("pairs", [])
     flagged = [p for p in pairs if p.get("flags")]
     pool = flagged or pairs

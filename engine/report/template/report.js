@@ -437,12 +437,13 @@
       o.group.quaternion.copy(o.quat);
       markerPos.setXYZ(i, o.pos.x, o.pos.y, o.pos.z);
       var h = R.hot[i], hot = false, color = null;
-      if (t >= h.contact) { color = 0xef4444; hot = true; }
-      else if (t >= h.sphere) { color = 0xfb923c; hot = true; }
+      // within a millisecond (the contact search's shortest step) counts as at the flag
+      if (t >= h.contact - 1e-3) { color = 0xef4444; hot = true; }
+      else if (t >= h.sphere - 1e-3) { color = 0xfb923c; hot = true; }
       o.materials.forEach(function (m) { m.color.setHex(color === null ? m.userData.base : color); });
       var showSphere = $('show-spheres').checked && (R.pairBodies.indexOf(i) >= 0 || hot);
       o.sphere.visible = showSphere;
-      o.sphere.material.color.setHex(t >= h.contact ? 0xdc2626 : 0xf97316);
+      o.sphere.material.color.setHex(t >= h.contact - 1e-3 ? 0xdc2626 : 0xf97316);
       o.label.className = hot ? 'hot' : '';
       if (hot) hotNames.push(o.body.name);
     });
@@ -843,6 +844,22 @@
       (fc.growing_spheres || 0) + ' growing-sphere and ' + (fc.flyby || 0) + ' fly-by flags); simulated ' + fmtT(D.t_end_s) + ' of ' +
       fmtT(D.t_end_scenario_s) + ' s in ' + fmt(D.wall_time_s, 2) + ' s; trajectory shown within ' + fmt(dec.pos_tol_m * 100, 2) + ' cm and ' +
       fmt(dec.angle_tol_deg, 2) + ' deg (' + dec.samples_out + ' of ' + dec.samples_in + ' pose samples)' + (D.message ? '; ' + D.message : '');
+    // the verdict in one or two lines
+    var verdict = $('verdict'), say = function (text, cls) { var d = el('div', cls ? { 'class': cls } : null, text); verdict.appendChild(d); };
+    D.events.forEach(function (e) {
+      if (e.event === 'collision') say('COLLISION at ' + fmtT(e.t_s) + ' s: ' + e.body + ' / ' + e.other + ' \u2014 ' + e.detail, 'bad');
+    });
+    (D.pair_table || []).forEach(function (p) {
+      var f = p.flags || [], ft = p.first_flag_time_s || {};
+      if (f.indexOf('geometry') < 0 && (f.indexOf('constant_spheres') >= 0 || f.indexOf('growing_spheres') >= 0))
+        say('Collision-sphere flag: ' + p.body_a + ' / ' + p.body_b + ' from ' + fmtT(Math.min(ft.constant_spheres || Infinity, ft.growing_spheres || Infinity)) +
+            ' s (closest surfaces ' + fmt(p.min_surface_distance_m, 4) + ' m)', 'warn');
+    });
+    var cl = D.closest || {}, parts = [];
+    if (cl.payloads) parts.push('between payloads ' + fmt(cl.payloads.min_surface_distance_m, 4) + ' m (' + cl.payloads.body_a + ' / ' + cl.payloads.body_b + ' at ' + fmtT(cl.payloads.t_min_surface_distance_s) + ' s)');
+    if (cl.stage) parts.push('to the upper stage ' + fmt(cl.stage.min_surface_distance_m, 4) + ' m (' + (cl.stage.body_a === D.bodies[0].name ? cl.stage.body_b : cl.stage.body_a) + ' at ' + fmtT(cl.stage.t_min_surface_distance_s) + ' s)');
+    if (!verdict.childNodes.length) say('No collision. ' + (parts.length ? 'Closest approach ' + parts.join('; ') + '.' : ''));
+    else if (parts.length) say('Closest approach ' + parts.join('; ') + '.');
     R.follow = -1;
     R.pairBodies = [];
     R.t = D.t_start_s;
