@@ -144,6 +144,11 @@ TEST_CASE("report of the collision case: one file, the collision kept, tracks wi
       CHECK(s["flags"].size() >= 2);
     }
   CHECK((p["flags"].back().get<int>() & 1) == 1);
+  // the verdict's closest approaches: the colliding pair, and a payload next to the stage
+  CHECK(d["closest"]["payloads"]["body_a"] == "mini_sat");
+  CHECK(d["closest"]["payloads"]["body_b"] == "micro_0");
+  CHECK(d["closest"]["stage"]["body_a"] == "upper_stage");
+  CHECK(d["closest"]["stage"]["min_surface_distance_m"].get<double>() > d["closest"]["payloads"]["min_surface_distance_m"].get<double>());
   // the collision's time is a sample of both bodies' free tracks
   const double t_end = d["t_end_s"];
   for (int b : {p["a"].get<int>(), p["b"].get<int>()}) {

@@ -874,7 +874,6 @@
     }
     buildTimeline();
     buildCameraControls();
-    R.legend = 'stage axes: x red, y green, z blue';
     setCamera(hash.camera || 'iso', false);
     if (hash.follow) {
       var fi = bodyIndex(hash.follow);
@@ -953,11 +952,9 @@
     var gl = R.renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     var px = new Uint8Array(w * h * 4);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    var bg = [0x0b, 0x10, 0x20], n = 0, hashv = 0;
-    for (var i = 0; i < px.length; i += 4) {
+    var bg = [0x0b, 0x10, 0x20], n = 0;
+    for (var i = 0; i < px.length; i += 4)
       if (Math.abs(px[i] - bg[0]) + Math.abs(px[i + 1] - bg[1]) + Math.abs(px[i + 2] - bg[2]) > 24) n++;
-      if ((i & 0xff) === 0) hashv = (hashv * 31 + px[i] + 7 * px[i + 1] + 13 * px[i + 2]) >>> 0;
-    }
     return { width: w, height: h, non_background: n, fraction: n / (w * h), pixels: px };
   }
   function selftest() {
@@ -970,7 +967,7 @@
         setTime(t0);
         var a = canvasStats();
         var p0 = R.objects.map(function (o) { return o.group.position.clone(); });
-        // the last separation's free time, or the end: bodies have moved by then
+        // at the end the separated bodies have moved
         setTime(t1);
         fitAll(); updateView();
         var b = canvasStats();
