@@ -74,7 +74,7 @@ ojson in_child(const std::function<ojson()>& f) {
     if (children.ru_maxrss > 0) j["workers_peak_rss_kb"] = children.ru_maxrss;
     // CPU time of the case and its workers (user + system): a figure that other load on the
     // machine inflates much less than the wall time
-    auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+    auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
     const double cpu = secs(self.ru_utime) + secs(self.ru_stime) + secs(children.ru_utime) +
                        secs(children.ru_stime);
     j["cpu_s"] = cpu;
@@ -129,21 +129,9 @@ std::shared_ptr<const Scenario> vega() {
   return load_or_die(read_file(MAST_SOURCE_DIR "/scenarios/vega_ssms.json"), "vega_ssms.json");
 }
 
-// the reference scenario with dispersions (paper Table 3's parameters; the sigmas are ours)
-std::shared_ptr<const Scenario> vega_mc() {
-  ojson j = ojson::parse(read_file(MAST_SOURCE_DIR "/scenarios/vega_ssms.json"));
-  j["dispersions"] = ojson::parse(R"([
-    {"target": "*", "parameter": "mass_kg", "sigma": 0.02, "relative": true, "truncate_sigma": 3},
-    {"target": "*", "parameter": "moi_kgm2", "sigma": 0.05, "relative": true, "truncate_sigma": 3},
-    {"target": "*", "parameter": "cog_body_m", "sigma": 0.005, "truncate_sigma": 3},
-    {"target": "*", "parameter": "t_sep_s", "sigma": 0.01, "truncate_sigma": 3},
-    {"target": "*", "parameter": "t_act_s", "sigma": 0.002, "truncate_sigma": 3},
-    {"target": "*", "parameter": "f_max_n", "sigma": 0.05, "relative": true, "truncate_sigma": 3},
-    {"target": "*", "parameter": "f_k_n", "sigma": 0.05, "relative": true, "truncate_sigma": 3},
-    {"target": "*", "parameter": "stroke_m", "sigma": 0.02, "relative": true, "truncate_sigma": 3}
-  ])");
-  return load_or_die(j.dump(), "vega_ssms.json with dispersions");
-}
+// the reference scenario with its dispersions (paper Table 3's parameters; the sigmas are
+// hypothetical, see scenarios/tools/make_vega_ssms.py)
+std::shared_ptr<const Scenario> vega_mc() { return vega(); }
 
 std::shared_ptr<const Scenario> single_separation(bool window) {
   ojson j = ojson::parse(read_file(MAST_SOURCE_DIR "/scenarios/single_separation.json"));

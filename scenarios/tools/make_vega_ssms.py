@@ -228,6 +228,23 @@ vega = {
     "routing": routing,
     "separation_sequences": sequences,
     "aocs": {"file": "vega_ssms_aocs.json"},
+    # requirements checked at the end of every run (HYPOTHETICAL limits: the paper states none).
+    # The CubeSats leave their rails 15 mm from the dispenser walls, hence 10 mm of clearance.
+    "requirements": {"min_clearance_m": 0.01, "min_separation_velocity_mps": 0.3,
+                     "max_tip_off_rate_dps": 5.0},
+    # Monte Carlo dispersions over the paper's Table 3 parameters (mast mc; mast run runs the
+    # nominal scenario). The sigmas are HYPOTHETICAL: 2 % mass, 5 % MoI, 5 mm CoG, 10 ms t_sep,
+    # 2 ms t_act, 5 % spring force, 2 % stroke, all truncated at 3 sigma.
+    "dispersions": [
+        {"target": "*", "parameter": "mass_kg", "sigma": 0.02, "relative": True, "truncate_sigma": 3},
+        {"target": "*", "parameter": "moi_kgm2", "sigma": 0.05, "relative": True, "truncate_sigma": 3},
+        {"target": "*", "parameter": "cog_body_m", "sigma": 0.005, "truncate_sigma": 3},
+        {"target": "*", "parameter": "t_sep_s", "sigma": 0.01, "truncate_sigma": 3},
+        {"target": "*", "parameter": "t_act_s", "sigma": 0.002, "truncate_sigma": 3},
+        {"target": "*", "parameter": "f_max_n", "sigma": 0.05, "relative": True, "truncate_sigma": 3},
+        {"target": "*", "parameter": "f_k_n", "sigma": 0.05, "relative": True, "truncate_sigma": 3},
+        {"target": "*", "parameter": "stroke_m", "sigma": 0.02, "relative": True, "truncate_sigma": 3},
+    ],
 }
 
 with open(os.path.join(OUT, "vega_ssms.json"), "w") as f:
