@@ -219,6 +219,8 @@ void Simulation::assemble() {
 void Simulation::set_host_driven(bool on) {
   if (steps_ > 0 || t_s_ != 0.0)
     throw std::logic_error("host-driven mode is set at t = 0, before the first step");
+  if (on && options_.brute_force)
+    throw std::logic_error("host-driven mode is not available with the brute-force baseline");
   host_driven_ = on;
   assemble();
 }

@@ -128,7 +128,7 @@ class Simulation {
   /// move it; attached payloads ride with it, released ones are pushed by the springs against
   /// it, free ones propagate under the scenario's gravity and drag. Switched on or off at
   /// t = 0 before the first step (re-assembles the scenario; reset() keeps the mode). Throws
-  /// std::logic_error after the first step.
+  /// std::logic_error after the first step, and with SimulationOptions::brute_force.
   void set_host_driven(bool on);
   bool host_driven() const { return host_driven_; }
   /// Prescribes the upper stage's own CoG state (as body_state_eci(0) gives it) at t_s, with

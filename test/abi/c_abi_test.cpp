@@ -189,10 +189,10 @@ TEST_CASE("host loads: on a free body dv = F dt / m, on an attached payload the 
       pa += a.body_mass(i).mass_kg * a.body_state_eci(i).vel_eci_mps;
       pb += b.body_mass(i).mass_kg * b.body_state_eci(i).vel_eci_mps;
     }
-    double m = 0.0;
+    double m_composite = 0.0;
     for (int i = 0; i < a.body_count(); ++i)
-      if (i == 0 || a.body_attached(i)) m += a.body_mass(i).mass_kg;
-    v0 = (pa - pb) / m;
+      if (i == 0 || a.body_attached(i)) m_composite += a.body_mass(i).mass_kg;
+    v0 = (pa - pb) / m_composite;
   }
   a.add_host_load(mini, mast::Vec3(100.0, 0.0, 0.0), mast::Vec3(0.0, 0.0, 50.0));
   a.step();

@@ -216,4 +216,10 @@ TEST_CASE("host-driven: errors") {
   sim.reset();
   CHECK(sim.host_driven());
   CHECK(sim.prescribed_until_s() == 0.0);
+  // not with the brute-force baseline
+  SimulationOptions brute;
+  brute.brute_force = true;
+  Simulation b(sc, brute);
+  CHECK_THROWS_AS(b.set_host_driven(true), std::logic_error);
+  CHECK(!b.host_driven());
 }
