@@ -56,12 +56,15 @@ add_executable(mast ${MAST_CLI_SOURCES})
 target_compile_options(mast PRIVATE ${MAST_WARNINGS})
 target_link_libraries(mast PRIVATE mast_static)
 
-# benchmarks
+# benchmarks (off in the sanitizer builds, which never run them)
+option(MAST_BUILD_BENCH "Build the benchmarks (mast_bench)" ON)
+if(MAST_BUILD_BENCH)
 file(GLOB MAST_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(mast_bench ${MAST_BENCH_SOURCES})
 target_compile_options(mast_bench PRIVATE ${MAST_WARNINGS})
 target_compile_definitions(mast_bench PRIVATE MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(mast_bench PRIVATE mast_static)
+endif()
 
 # tests
 enable_testing()
@@ -74,6 +77,17 @@ target_compile_definitions(mast_tests PRIVATE
 target_include_directories(mast_tests PRIVATE ${CMAKE_SOURCE_DIR}/test)
 target_link_libraries(mast_tests PRIVATE mast_static doctest::doctest)
 add_dependencies(mast_tests mast)
+# the concurrent parts only (campaign workers, interrupts), for the ThreadSanitizer build
+# (make test-tsan): the suite's other files need not be compiled there
+file(GLOB MAST_MC_TEST_SOURCES CONFIGURE_DEPENDS test/mc/*.cpp)
+add_executable(mast_tests_mc EXCLUDE_FROM_ALL test/test_main.cpp ${MAST_MC_TEST_SOURCES})
+target_compile_options(mast_tests_mc PRIVATE ${MAST_WARNINGS})
+target_compile_definitions(mast_tests_mc PRIVATE
+  MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAST_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  MAST_CLI_PATH="$<TARGET_FILE:mast>")
+target_include_directories(mast_tests_mc PRIVATE ${CMAKE_SOURCE_DIR}/test)
+target_link_libraries(mast_tests_mc PRIVATE mast_static doctest::doctest)
+add_dependencies(mast_tests_mc mast)
 # one CTest test per test source file (doctest's -sf filter): test names may hold commas and
 # semicolons, which doctest_discover_tests would turn into filters that match nothing
 foreach(test_source ${MAST_TEST_SOURCES})
@@ -141,4 +155,24 @@ if(MAST_PYTHON3)
                    ${CMAKE_SOURCE_DIR}/test/c_api/mc_small.json python_example_mc)
   set_tests_properties(c_api.python_example PROPERTIES
                        ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
+endif()
+
+# --- the libFuzzer target (make fuzz; clang only, in build-fuzz/) ---------------------------
+# configured by `make fuzz` with CC=clang-14 CXX=clang++-14 and the engine compiled with
+# -fsanitize=fuzzer-no-link,address,undefined; only this target is built there
+option(MAST_FUZZ "Build the libFuzzer target mast_fuzz_scenario (needs clang)" OFF)
+if(MAST_FUZZ)
+  # only what the loader and the assembly use (not the simulation): a shorter build
+  file(GLOB MAST_FUZZ_ENGINE_SOURCES CONFIGURE_DEPENDS engine/scenario/*.cpp engine/core/*.cpp
+       engine/geometry/*.cpp engine/environment/*.cpp)
+  add_executable(mast_fuzz_scenario EXCLUDE_FROM_ALL fuzz/scenario_fuzz.cpp
+                 ${MAST_FUZZ_ENGINE_SOURCES} engine/dynamics/mass_properties.cpp
+                 engine/mc/dispersion.cpp)
+  target_include_directories(mast_fuzz_scenario PRIVATE ${CMAKE_SOURCE_DIR}/engine
+                             ${CMAKE_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR}/test)
+  target_compile_definitions(mast_fuzz_scenario PRIVATE MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(mast_fuzz_scenario PRIVATE -fsanitize=fuzzer)
+  target_link_options(mast_fuzz_scenario PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(mast_fuzz_scenario PRIVATE PkgConfig::CCD Eigen3::Eigen
+                        nlohmann_json::nlohmann_json)
 endif()

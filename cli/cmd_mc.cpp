@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 
 #include "commands.hpp"
 #include "core/errors.hpp"
+#include "out_dir.hpp"
 #include "mc/campaign.hpp"
 #include "output/geometry_json.hpp"
 #include "output/run_outputs.hpp"
@@ -30,7 +32,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kMcHelp =
     "usage: mast mc SCENARIO --runs N [--seed S] [--threads T] [--out DIR] [--runs-range A:B]\n"
-    "               [--resume] [--quiet]\n"
+    "               [--resume | --force] [--quiet]\n"
     "\n"
     "Runs a Monte Carlo campaign of the scenario's dispersions (its \"dispersions\" section;\n"
     "docs/monte_carlo.md): runs 0..N-1, or only A..B-1 with --runs-range (a shard). The draws of\n"
@@ -44,27 +46,34 @@ constexpr const char* kMcHelp =
     "  --seed S        campaign seed (default 1)\n"
     "  --threads T     worker threads (default: the number of cores)\n"
     "  --resume        continue an interrupted campaign in DIR (same scenario, seed, range)\n"
+    "  --force         replace the outputs of a previous campaign in DIR (without --force or\n"
+    "                  --resume, a DIR that holds them is refused)\n"
     "  --quiet         no progress (progress is shown only when stderr is a terminal)\n"
     "\n"
+    "SIGINT (Ctrl-C) or SIGTERM: the runs in progress finish, runs.csv keeps every row in run\n"
+    "order, mc_summary.json is written with \"status\": \"partial\", and mast exits 130;\n"
+    "--resume completes the campaign to the same results. A second signal stops at once.\n"
+    "\n"
     "exit status: 0 done (runs that collide or fail are recorded, the campaign goes on),\n"
-    "2 invalid input or an I/O error, 64 usage error\n";
+    "2 invalid input, DIR refused or an I/O error, 64 usage error, 130 interrupted\n";
 
 constexpr const char* kReplayHelp =
-    "usage: mast replay DIR --run K [--out DIR2] [--quiet]\n"
+    "usage: mast replay DIR --run K [--out DIR2] [--force] [--quiet]\n"
     "\n"
     "Re-runs run K of the campaign in DIR alone, with the full outputs of mast run\n"
     "(summary.json, trajectory.csv, events.csv, separations.csv, joint_loads.csv, pairs.csv)\n"
     "and run.csv (the header and the run's row, equal to row K of DIR/runs.csv), in DIR2\n"
-    "(default DIR/replay_K).\n"
+    "(default DIR/replay_K). A DIR2 that holds outputs already is refused unless --force.\n"
     "\n"
     "exit status: 0 done, 2 invalid input (campaign or scenario unreadable or changed),\n"
     "3 numerical failure, 64 usage error\n";
 
 constexpr const char* kMergeHelp =
-    "usage: mast merge DIR1 DIR2 ... --out DIR\n"
+    "usage: mast merge DIR1 DIR2 ... --out DIR [--force]\n"
     "\n"
     "Merges campaign shards (same scenario and seed, disjoint run ranges) into DIR:\n"
-    "campaign.json, runs.csv in run order, and a recomputed mc_summary.json.\n"
+    "campaign.json, runs.csv in run order, and a recomputed mc_summary.json. A DIR that holds\n"
+    "campaign outputs already is refused unless --force.\n"
     "\n"
     "exit status: 0 merged, 2 mismatched campaigns, overlapping runs or an I/O error,\n"
     "64 usage error\n";
@@ -111,6 +120,34 @@ std::string format_duration(double s) {
   return buf;
 }
 
+// SIGINT / SIGTERM during a campaign: a stop request (the campaign winds down); a second one
+// stops at once
+volatile std::sig_atomic_t g_stop = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_stop = 1;
+  static const char msg[] =
+      "\nmast mc: interrupted; finishing the runs in progress (signal again to stop at once)\n";
+  const ssize_t ignored = write(2, msg, sizeof msg - 1);
+  (void)ignored;
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a blocking poll() returns to look at the request
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+constexpr int kInterrupted = 130;
+
 }  // namespace
 
 int cmd_mc(const std::vector<std::string>& args) {
@@ -123,7 +160,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   std::optional<std::pair<long long, long long>> range;
   std::uint64_t seed = 1;
   long long threads = std::max(1u, std::thread::hardware_concurrency());
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, force = false;
   auto usage = [&](const std::string& why) {
     std::fprintf(stderr, "mast mc: %s\n\n%s", why.c_str(), kMcHelp);
     return kUsage;
@@ -152,6 +189,8 @@ int cmd_mc(const std::vector<std::string>& args) {
       range = std::make_pair(lo, hi);
     } else if (a == "--resume") {
       resume = true;
+    } else if (a == "--force") {
+      force = true;
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (!a.starts_with("-") && scenario.empty()) {
@@ -164,12 +203,16 @@ int cmd_mc(const std::vector<std::string>& args) {
   if (!runs && !range) return usage("needs --runs N (or --runs-range A:B)");
   if (runs && range && range->second > *runs)
     return usage("--runs-range must lie within the --runs N runs 0..N-1");
+  if (resume && force) return usage("--resume and --force exclude each other");
   if (out_dir.empty())
     out_dir = (fs::path("out") / (fs::path(scenario).stem().string() + "_mc")).string();
 
   std::string digest;
   const auto sc = load_with_digest(scenario, digest);
   if (!sc) return kInvalidInput;
+  // a new campaign never mixes with an old one's files (--resume is the legitimate reuse)
+  if (!resume && !prepare_out_dir("mc", out_dir, campaign_output_names(), force))
+    return kInvalidInput;
 
   CampaignOptions opt;
   opt.scenario_path = fs::absolute(scenario).lexically_normal().string();
@@ -180,6 +223,8 @@ int cmd_mc(const std::vector<std::string>& args) {
   opt.threads = static_cast<int>(threads);
   opt.out_dir = out_dir;
   opt.resume = resume;
+  opt.stop = &g_stop;
+  install_stop_handlers();
   const auto t0 = std::chrono::steady_clock::now();
   const bool show = !quiet && isatty(2);
   if (show) {
@@ -210,6 +255,14 @@ int cmd_mc(const std::vector<std::string>& args) {
                 threads, wall, wall > 0 ? double(p.ran_now) / wall : 0.0,
                 static_cast<long long>(p.collisions), static_cast<long long>(p.failures),
                 out_dir.c_str());
+  if (p.interrupted) {
+    std::fprintf(stderr,
+                 "mast mc: interrupted with %lld of %lld runs in %s (mc_summary.json is "
+                 "partial); complete it with the same command and --resume\n",
+                 static_cast<long long>(p.done), static_cast<long long>(p.total),
+                 out_dir.c_str());
+    return kInterrupted;
+  }
   return kOk;
 }
 
@@ -220,7 +273,7 @@ int cmd_replay(const std::vector<std::string>& args) {
   }
   std::string dir, out_dir;
   std::optional<long long> run;
-  bool quiet = false;
+  bool quiet = false, force = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     long long k;
@@ -232,6 +285,8 @@ int cmd_replay(const std::vector<std::string>& args) {
       run = k;
     } else if (a == "--out" && i + 1 < args.size()) {
       out_dir = args[++i];
+    } else if (a == "--force") {
+      force = true;
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (!a.starts_with("-") && dir.empty()) {
@@ -265,7 +320,7 @@ int cmd_replay(const std::vector<std::string>& args) {
     } catch (const std::exception& e) {
       draw_error = e.what();
     }
-    fs::create_directories(out_dir);
+    if (!prepare_out_dir("replay", out_dir, run_output_names(), force)) return kInvalidInput;
     const fs::path out(out_dir);
     const std::string header = runs_csv_header(layout) + "\n";
     if (!sc) {
@@ -332,11 +387,13 @@ int cmd_merge(const std::vector<std::string>& args) {
   }
   std::vector<std::string> dirs;
   std::string out_dir;
-  bool quiet = false;
+  bool quiet = false, force = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--out" && i + 1 < args.size()) {
       out_dir = args[++i];
+    } else if (a == "--force") {
+      force = true;
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (!a.starts_with("-")) {
@@ -350,6 +407,15 @@ int cmd_merge(const std::vector<std::string>& args) {
     std::fputs(kMergeHelp, stderr);
     return kUsage;
   }
+  for (const std::string& d : dirs) {
+    std::error_code ec;
+    if (fs::equivalent(d, out_dir, ec)) {
+      std::fprintf(stderr, "mast merge: --out %s is one of the shards; choose another directory\n",
+                   out_dir.c_str());
+      return kInvalidInput;
+    }
+  }
+  if (!prepare_out_dir("merge", out_dir, campaign_output_names(), force)) return kInvalidInput;
   try {
     const std::int64_t n = merge_campaigns(dirs, out_dir);
     if (!quiet)

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "core/errors.hpp"
 #include "output/geometry_json.hpp"
+#include "out_dir.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
@@ -19,8 +20,8 @@ namespace mast::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: mast run SCENARIO [--out DIR] [--t-end S] [--fail-on-collision] [--brute-force]\n"
-    "                [--report] [--quiet]\n"
+    "usage: mast run SCENARIO [--out DIR] [--force] [--t-end S] [--fail-on-collision]\n"
+    "                [--brute-force] [--report] [--quiet]\n"
     "\n"
     "Runs a scenario to its end time and writes, in DIR (default out/<scenario file name>):\n"
     "  summary.json    status, times, steps, final ECI state and elements per body, events\n"
@@ -34,7 +35,10 @@ constexpr const char* kHelp =
     "                  range rate, collision flags (1 geometry, 2 constant spheres, 4 growing\n"
     "                  spheres, 8 close fly-by)\n"
     "  geometry.json   every body's shapes, CoG and collision-sphere radius (for mast report)\n"
+    "Streamed files are written as NAME.part and renamed when the run ends; the others are\n"
+    "written atomically. A DIR that holds outputs of a previous run is refused (exit 2).\n"
     "\n"
+    "  --force               replace the outputs of a previous run in DIR\n"
     "  --t-end S             stop at S seconds instead of the scenario's end time\n"
     "  --fail-on-collision   exit 1 when any pair collided (geometry or collision spheres)\n"
     "  --brute-force         the benchmark baseline: a fixed 1 ms step throughout, every\n"
@@ -46,8 +50,8 @@ constexpr const char* kHelp =
     "scenario sets /collision/continue_after_collision.\n"
     "\n"
     "exit status: 0 completed or stopped by a collision, 1 a collision with\n"
-    "--fail-on-collision, 2 invalid input, 3 numerical failure (outputs up to the failure are\n"
-    "kept), 64 usage error\n";
+    "--fail-on-collision, 2 invalid input (or DIR refused), 3 numerical failure (outputs up to\n"
+    "the failure are kept), 64 usage error\n";
 
 struct RunArgs {
   std::string scenario;
@@ -56,6 +60,7 @@ struct RunArgs {
   bool fail_on_collision = false;
   bool brute_force = false;
   bool report = false;
+  bool force = false;
   std::optional<double> t_end_s;
 };
 
@@ -73,6 +78,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       r.brute_force = true;
     } else if (a == "--report") {
       r.report = true;
+    } else if (a == "--force") {
+      r.force = true;
     } else if (a == "--t-end" && i + 1 < args.size()) {
       char* end = nullptr;
       const double t = std::strtod(args[++i].c_str(), &end);
@@ -118,13 +125,7 @@ int cmd_run(const std::vector<std::string>& args) {
     sc->sim.t_end_s = std::min(sc->sim.t_end_s, *ra->t_end_s);
     r.scenario = sc;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(ra->out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "mast run: cannot create %s: %s\n", ra->out_dir.c_str(),
-                 ec.message().c_str());
-    return kInvalidInput;
-  }
+  if (!prepare_out_dir("run", ra->out_dir, run_output_names(), ra->force)) return kInvalidInput;
   const std::filesystem::path dir(ra->out_dir);
 
   RunInfo info;

@@ -19,8 +19,9 @@ constexpr const char* kUsage =
     "  check SCENARIO            validate a scenario file; print every error (exit 2) or ok\n"
     "  run SCENARIO [--out DIR]  run a scenario; write summary.json, trajectory.csv, events.csv\n"
     "     [--report]             ... and report.html\n"
+    "     [--force]              (--force: replace a previous run's outputs in DIR)\n"
     "  mc SCENARIO --runs N      Monte Carlo campaign of the scenario's dispersions\n"
-    "     [--seed S] [--threads T] [--out DIR] [--runs-range A:B] [--resume] [--quiet]\n"
+    "     [--seed S] [--threads T] [--out DIR] [--runs-range A:B] [--resume | --force] [--quiet]\n"
     "  replay DIR --run K        re-run run K of a campaign alone with full outputs\n"
     "  merge DIR1 DIR2 ... --out DIR  merge campaign shards (disjoint run ranges)\n"
     "  report DIR                write DIR/report.html: 3D playback, plots, tables of a run\n"
@@ -29,7 +30,8 @@ constexpr const char* kUsage =
     "  mast <command> --help     help for one command\n"
     "  mast --version            print the version\n"
     "\n"
-    "exit status: 0 ok, 2 invalid input, 3 numerical failure, 64 usage error\n";
+    "exit status: 0 ok, 1 collision (run --fail-on-collision), 2 invalid input (or an output\n"
+    "directory refused), 3 numerical failure, 64 usage error, 130 campaign interrupted\n";
 
 }  // namespace
 

@@ -91,25 +91,54 @@ bool summary_column(const std::string& name) {
          ends_with(name, ".tip_off_dps");
 }
 
+// a worker process's stop request: SIGINT (from the terminal, or forwarded by the parent)
+volatile std::sig_atomic_t g_worker_stop = 0;
+extern "C" void on_worker_interrupt(int) { g_worker_stop = 1; }
+
+bool stop_requested(const volatile std::sig_atomic_t* stop) {
+  return stop != nullptr && *stop != 0;
+}
+
 // Runs [start, end) on n worker processes (worker w takes start + w, start + w + n, ...),
 // each sending its rows over a pipe; deliver(run, line) is called in the parent as rows
-// arrive; deliver returns false to stop (the workers are then ended). Processes rather than threads: every ODE world of one process steps through ODE's one
-// process-wide default threading implementation, which is not safe to share between threads.
+// arrive; deliver returns false to cancel (the workers are then ended at once). Processes rather
+// than threads: every ODE world of one process steps through ODE's one process-wide default
+// threading implementation, which is not safe to share between threads.
+// A stop request (*stop, or SIGINT in a worker) lets every worker finish its current run and
+// start no other; the parent forwards its own request to the workers as SIGINT.
 void run_worker_processes(int n, std::int64_t start, std::int64_t end,
                           const std::function<std::string(std::int64_t)>& row,
-                          const std::function<bool(std::int64_t, std::string)>& deliver) {
+                          const std::function<bool(std::int64_t, std::string)>& deliver,
+                          const volatile std::sig_atomic_t* stop) {
   std::fflush(nullptr);
   std::vector<pid_t> pids;
   std::vector<int> fds;
+  // SIGINT stays blocked from before the fork until the worker has its own handler
+  sigset_t block, saved;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigprocmask(SIG_BLOCK, &block, &saved);
   for (int w = 0; w < n; ++w) {
     int p[2];
-    if (pipe(p) != 0) throw std::runtime_error("cannot create a pipe for a worker");
+    if (pipe(p) != 0) {
+      sigprocmask(SIG_SETMASK, &saved, nullptr);
+      throw std::runtime_error("cannot create a pipe for a worker");
+    }
     const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("cannot start a worker process");
+    if (pid < 0) {
+      sigprocmask(SIG_SETMASK, &saved, nullptr);
+      throw std::runtime_error("cannot start a worker process");
+    }
     if (pid == 0) {
+      struct sigaction sa {};
+      sa.sa_handler = on_worker_interrupt;
+      sigemptyset(&sa.sa_mask);
+      sigaction(SIGINT, &sa, nullptr);
+      sigprocmask(SIG_SETMASK, &saved, nullptr);
       close(p[0]);
       for (int fd : fds) close(fd);
       for (std::int64_t i = start + w; i < end; i += n) {
+        if (g_worker_stop || stop_requested(stop)) break;
         const std::string line = row(i) + "\n";
         size_t off = 0;
         while (off < line.size()) {
@@ -126,12 +155,18 @@ void run_worker_processes(int n, std::int64_t start, std::int64_t end,
     pids.push_back(pid);
     fds.push_back(p[0]);
   }
+  sigprocmask(SIG_SETMASK, &saved, nullptr);
+  bool forwarded = false;
   std::vector<std::string> buf(fds.size());
   std::vector<bool> open(fds.size(), true);
   size_t n_open = fds.size();
   std::string error;
-  bool stop = false;
-  while (n_open > 0 && !stop) {
+  bool cancelled = false;  // deliver said stop (CampaignOptions::keep_going)
+  while (n_open > 0 && !cancelled) {
+    if (!forwarded && stop_requested(stop)) {
+      for (pid_t pid : pids) kill(pid, SIGINT);
+      forwarded = true;
+    }
     std::vector<pollfd> pf;
     std::vector<size_t> which;
     for (size_t i = 0; i < fds.size(); ++i)
@@ -162,9 +197,9 @@ void run_worker_processes(int n, std::int64_t start, std::int64_t end,
         std::string line = buf[i].substr(0, nl);
         buf[i].erase(0, nl + 1);
         const std::int64_t run = std::stoll(line.substr(0, line.find(',')));
-        if (error.empty() && !stop) {
+        if (error.empty() && !cancelled) {
           try {
-            stop = !deliver(run, std::move(line));
+            cancelled = !deliver(run, std::move(line));
           } catch (const std::exception& e) {
             error = e.what();
           }
@@ -177,9 +212,9 @@ void run_worker_processes(int n, std::int64_t start, std::int64_t end,
     if (open[i]) close(fds[i]);
   for (pid_t pid : pids) {
     int status = 0;
-    if (!error.empty() || stop) kill(pid, SIGTERM);
+    if (!error.empty() || cancelled) kill(pid, SIGTERM);
     waitpid(pid, &status, 0);
-    if (error.empty() && !stop && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+    if (error.empty() && !cancelled && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
       error = "a worker process died (" +
               (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
                                    : "exit " + std::to_string(WEXITSTATUS(status))) + ")";
@@ -311,12 +346,12 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
   // forked worker has its own copy of this one, untouched in the parent
   RunSimulator runner(layout);
   if (n_workers <= 1) {
-    for (std::int64_t i = start; i < opt.run_end; ++i)
+    for (std::int64_t i = start; i < opt.run_end && !stop_requested(opt.stop); ++i)
       if (!accept(i, runner.run(*scenario, opt.seed, i).line)) break;
   } else {
     run_worker_processes(n_workers, start, opt.run_end, [&](std::int64_t i) {
       return runner.run(*scenario, opt.seed, i).line;
-    }, accept);
+    }, accept, opt.stop);
   }
   std::fclose(f);
   if (prog.cancelled) {
@@ -324,7 +359,9 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
     fs::remove(dir / "mc_summary.json", ec);
     return prog;
   }
-  if (next_write != opt.run_end)
+  // rows after a gap (a worker stopped before an earlier run) are dropped: resume reruns them
+  prog.interrupted = next_write != opt.run_end && stop_requested(opt.stop);
+  if (next_write != opt.run_end && !prog.interrupted)
     throw std::runtime_error("runs " + std::to_string(next_write) + ".." +
                              std::to_string(opt.run_end - 1) + " were not completed");
 
@@ -348,6 +385,9 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
   j["scenario"] = info.scenario_path;
   j["scenario_digest"] = info.scenario_digest;
   j["seed"] = info.seed;
+  // partial: an interrupted campaign (mast mc --resume completes it)
+  j["status"] = n == info.run_end - info.run_begin ? "complete" : "partial";
+  j["runs_planned"] = info.run_end - info.run_begin;
   std::int64_t first = 0, last = -1, rej_inertia = 0, rej_other = 0;
   if (n > 0) {
     first = std::stoll(t.rows.front()[0]);

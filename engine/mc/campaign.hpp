@@ -9,6 +9,7 @@
 // DIR/runs.csv       one row per run (mc/runs_table.hpp)
 // DIR/mc_summary.json  statistics (see campaign_summary_json)
 
+#include <csignal>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -31,6 +32,8 @@ struct CampaignProgress {
   std::int64_t failures = 0;
   /// keep_going asked the campaign to stop.
   bool cancelled = false;
+  /// The campaign stopped early on a request (CampaignOptions::stop): done < total.
+  bool interrupted = false;
 };
 
 struct CampaignOptions {
@@ -54,6 +57,12 @@ struct CampaignOptions {
   /// (none of the runs in flight), no mc_summary.json is left (a stale one is removed), and
   /// the result says cancelled. A resume continues it. May be empty.
   std::function<bool(const CampaignProgress&)> keep_going;
+  /// A stop request, set by the caller's signal handler (SIGINT): when *stop becomes non-zero,
+  /// no new run starts, the runs in progress finish (worker processes are sent SIGINT, which
+  /// they take as the same request), the rows that continue the run sequence are kept and
+  /// mc_summary.json is written with "status": "partial"; --resume completes the campaign.
+  /// nullptr: no stop requests.
+  const volatile std::sig_atomic_t* stop = nullptr;
 };
 
 /// Runs the campaign, writes campaign.json, runs.csv and mc_summary.json; returns the final
@@ -70,7 +79,8 @@ struct CampaignInfo {
 /// Reads DIR/campaign.json; throws std::runtime_error.
 CampaignInfo read_campaign_info(const std::string& dir);
 
-/// mc_summary.json for a runs table: runs done and failed; collision probability per kind with
+/// mc_summary.json for a runs table: "status" complete (every run of the range is in the
+/// table) or partial (an interrupted campaign; --resume completes it); runs done and failed; collision probability per kind with
 /// a 95% Clopper-Pearson interval (over the runs that did not fail numerically); the runs
 /// needed to claim p <= 0.27% at 95% with zero collisions; per-pair clearance statistics;
 /// separation velocity and tip-off statistics per payload; the worst runs by clearance with

@@ -1,5 +1,8 @@
 #include "output/run_outputs.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -26,10 +29,31 @@ nlohmann::ordered_json vec_json(const Vec3& v) { return nlohmann::ordered_json::
 
 }  // namespace
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (f_ == nullptr)
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+namespace {
+
+// a streamed file goes to PATH.part and is renamed to PATH when it is complete
+std::FILE* open_part(const std::string& path) {
+  const std::string part = path + ".part";
+  std::FILE* f = std::fopen(part.c_str(), "w");
+  if (f == nullptr)
+    throw std::runtime_error("cannot write " + part + ": " + std::strerror(errno));
+  return f;
+}
+
+// closes PATH.part and renames it to PATH; false (errno set) when either fails
+bool finish_part(std::FILE*& f, const std::string& path) {
+  if (f == nullptr) return true;
+  const bool written = std::ferror(f) == 0;
+  const bool closed = std::fclose(f) == 0;
+  f = nullptr;
+  if (!written || !closed) return false;
+  return std::rename((path + ".part").c_str(), path.c_str()) == 0;
+}
+
+}  // namespace
+
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) : path_(path) {
+  f_ = open_part(path);
   std::fputs(
       "t_s,body,pos_eci_x_m,pos_eci_y_m,pos_eci_z_m,vel_eci_x_mps,vel_eci_y_mps,vel_eci_z_mps,"
       "quat_body_to_eci_w,quat_body_to_eci_x,quat_body_to_eci_y,quat_body_to_eci_z,"
@@ -38,11 +62,11 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) {
       f_);
 }
 
-TrajectoryCsvWriter::~TrajectoryCsvWriter() { close(); }
+TrajectoryCsvWriter::~TrajectoryCsvWriter() { finish_part(f_, path_); }
 
 void TrajectoryCsvWriter::close() {
-  if (f_ != nullptr) std::fclose(f_);
-  f_ = nullptr;
+  if (!finish_part(f_, path_))
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
 }
 
 void TrajectoryCsvWriter::sample(const Simulation& sim) {
@@ -75,20 +99,18 @@ const char* run_status_name(RunStatus s) {
   return "unknown";
 }
 
-PairsCsvWriter::PairsCsvWriter(const std::string& path) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (f_ == nullptr)
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+PairsCsvWriter::PairsCsvWriter(const std::string& path) : path_(path) {
+  f_ = open_part(path);
   std::fputs("t_s,body_a,body_b,cog_distance_m,surface_distance_m,surface_exact,range_rate_mps,"
              "flags\n",
              f_);
 }
 
-PairsCsvWriter::~PairsCsvWriter() { close(); }
+PairsCsvWriter::~PairsCsvWriter() { finish_part(f_, path_); }
 
 void PairsCsvWriter::close() {
-  if (f_ != nullptr) std::fclose(f_);
-  f_ = nullptr;
+  if (!finish_part(f_, path_))
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
 }
 
 void PairsCsvWriter::sample(const Simulation& sim) {
@@ -103,20 +125,34 @@ void PairsCsvWriter::sample(const Simulation& sim) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+  // a temporary of this process next to the target, flushed to the disk, then renamed over
+  // it: a reader (or a crash) sees the old file or the new one, never a part of one
+  const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(getpid()));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  std::size_t off = 0;
+  while (off < text.size()) {
+    const ssize_t k = ::write(fd, text.data() + off, text.size() - off);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      const int e = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(e));
+    }
+    off += static_cast<std::size_t>(k);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(e));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(e));
+  }
 }
-
-
 
 std::string events_csv(const std::vector<Event>& events) {
   std::ostringstream s;

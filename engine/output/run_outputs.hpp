@@ -1,6 +1,7 @@
 #pragma once
-// Run outputs: trajectory.csv (streamed while the run goes), events.csv and summary.json
-// (written atomically: a temporary file, then a rename).
+// Run outputs: trajectory.csv and pairs.csv (streamed while the run goes into NAME.part,
+// renamed to NAME when closed), events.csv and summary.json (written atomically: a temporary
+// file, then a rename). A crash leaves at most a .part file, never a truncated NAME.
 
 #include <cstdio>
 #include <string>
@@ -14,17 +15,19 @@ namespace mast {
 /// quaternion body->ECI (w, x, y, z), body rates (deg/s).
 class TrajectoryCsvWriter {
  public:
-  /// Opens path for writing; throws std::runtime_error if it cannot.
+  /// Opens path.part for writing; throws std::runtime_error if it cannot.
   explicit TrajectoryCsvWriter(const std::string& path);
   ~TrajectoryCsvWriter();
   TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
   TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
   void sample(const Simulation& sim);
-  /// Flushes and closes; also done by the destructor.
+  /// Flushes, closes and renames path.part to path (also done by the destructor); throws
+  /// std::runtime_error when the file could not be written.
   void close();
   std::int64_t rows() const { return rows_; }
 
  private:
+  std::string path_;
   std::FILE* f_ = nullptr;
   std::int64_t rows_ = 0;
 };
@@ -39,9 +42,11 @@ class PairsCsvWriter {
   PairsCsvWriter(const PairsCsvWriter&) = delete;
   PairsCsvWriter& operator=(const PairsCsvWriter&) = delete;
   void sample(const Simulation& sim);
+  /// As TrajectoryCsvWriter::close.
   void close();
 
  private:
+  std::string path_;
   std::FILE* f_ = nullptr;
 };
 
@@ -58,7 +63,8 @@ struct RunInfo {
   double wall_time_s = 0.0;
 };
 
-/// Writes text to path through a temporary file and a rename; throws std::runtime_error.
+/// Writes text to path through a temporary file (path.tmp.PID, fsync'ed) and a rename; throws
+/// std::runtime_error.
 void write_file_atomically(const std::string& path, const std::string& text);
 
 /// events.csv: t_s, event, body, other, detail.

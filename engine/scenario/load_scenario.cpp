@@ -21,6 +21,13 @@ constexpr int kMaxDepth = 64;
 constexpr double kMaxEndTime_s = 1e7;
 constexpr double kMaxSamples = 1e7;
 constexpr double kMaxSteps = 1e8;
+// physical bounds of one body (far beyond any launcher): they keep every sum of masses,
+// inertias and parallel-axis terms finite
+constexpr double kMaxMass_kg = 1e9;
+constexpr double kMaxInertia_kgm2 = 1e12;
+constexpr double kMaxBodyLength_m = 1e3;
+// the separation step resolves a cosine spring impulse in at least this many steps
+constexpr double kMinStepsPerImpulse = 10.0;
 
 // --- parsing: a DOM builder with duplicate-key detection and a depth limit ---------------
 
@@ -415,6 +422,12 @@ bool read_payload(JsonObject& o, PayloadSpec& p, const Scenario& sc,
     JsonObject a = o.object("attachment", true);
     AttachmentSpec spec;
     spec.point_us_m = a.vec3("point_us_m", true).value_or(Vec3::Zero());
+    if (!(spec.point_us_m.norm() <= kMaxBodyLength_m)) {
+      a.error("point_us_m", "must be within " + format_number(kMaxBodyLength_m) +
+                                " m of the upper stage's origin (got |point_us_m| = " +
+                                format_number(spec.point_us_m.norm()) + " m)");
+      spec.point_us_m = Vec3::Zero();
+    }
     if (const auto n = a.vec3("normal_us", true)) {
       if (!(n->norm() > 1e-9))
         a.error("normal_us", "must be a non-zero vector");
@@ -513,11 +526,32 @@ bool parse_json_checked(const std::string& text, const std::string& prefix, Diag
 
 void read_mass_properties(JsonObject& o, MassProperties& mp) {
   const auto mass = o.number("mass_kg", true);
-  if (o.check_positive("mass_kg", mass) && mass) mp.mass_kg = *mass;
-  mp.cog_body_m = o.vec3("cog_body_m", false).value_or(Vec3::Zero());
-  const auto moi = o.vec3("moi_kgm2", true);
+  if (o.check_positive("mass_kg", mass) && mass) {
+    if (*mass > kMaxMass_kg)
+      o.error("mass_kg", "must be <= " + format_number(kMaxMass_kg) + " kg (got " +
+                             format_number(*mass) + ")");
+    else
+      mp.mass_kg = *mass;
+  }
+  const auto cog = o.vec3("cog_body_m", false);
+  if (cog && !(cog->norm() <= kMaxBodyLength_m))
+    o.error("cog_body_m", "must be within " + format_number(kMaxBodyLength_m) +
+                              " m of the body origin (got |cog_body_m| = " +
+                              format_number(cog->norm()) + " m)");
+  else
+    mp.cog_body_m = cog.value_or(Vec3::Zero());
+  auto moi = o.vec3("moi_kgm2", true);
   const bool has_poi = o.has("poi_kgm2");
-  const Vec3 poi = o.vec3("poi_kgm2", false).value_or(Vec3::Zero());
+  auto poi_read = o.vec3("poi_kgm2", false);
+  // bounded so that sums of parts and the parallel-axis terms stay far from overflow
+  for (auto [key, v] : {std::pair{"moi_kgm2", &moi}, std::pair{"poi_kgm2", &poi_read}}) {
+    if (*v && !(v->value().cwiseAbs().maxCoeff() <= kMaxInertia_kgm2)) {
+      o.error(key, "must be <= " + format_number(kMaxInertia_kgm2) + " kg m^2 in magnitude (got " +
+                       format_number(v->value().cwiseAbs().maxCoeff()) + ")");
+      v->reset();
+    }
+  }
+  const Vec3 poi = poi_read.value_or(Vec3::Zero());
   if (moi) {
     bool ok = true;
     for (int i = 0; i < 3; ++i) {
@@ -588,7 +622,14 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
   detail::read_dispensers(top.array("dispensers", false), diag, routes, sc->upper_stage,
                           sc->dispensers);
   std::vector<bool> t_sep_given;
-  if (const json* pls = top.array("payloads", false)) {
+  const json* pls = top.array("payloads", false);
+  if (pls != nullptr && pls->size() > kMaxPayloads) {
+    // every pair of bodies is monitored: bounded so that a run's memory and time stay bounded
+    top.error("payloads", "holds " + std::to_string(pls->size()) + " payloads; at most " +
+                              std::to_string(kMaxPayloads) + " are allowed");
+    pls = nullptr;
+  }
+  if (pls != nullptr) {
     for (size_t i = 0; i < pls->size(); ++i) {
       JsonObject p((*pls)[i], "/payloads/" + std::to_string(i), diag);
       PayloadSpec spec;
@@ -614,6 +655,25 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
     const std::string path = "/payloads/" + std::to_string(i) + "/name";
     auto [it, inserted] = names.emplace(n, "at " + path);
     if (!inserted) diag.add(path, "duplicate body name \"" + n + "\" (also " + it->second + ")");
+  }
+  // the separation step must resolve every cosine impulse (a step of 100 s during an impulse
+  // of 0.1 s would push the payload with the full force for the whole step)
+  const double sep_dt = sc->sim.step.separation_dt_s;
+  for (size_t i = 0; i < sc->payloads.size() && diag.empty(); ++i) {
+    const auto& acts = sc->payloads[i].separation.actuators;
+    for (size_t k = 0; k < acts.size(); ++k) {
+      if (acts[k].model != ActuatorModel::kCosine ||
+          !(acts[k].t_impulse_s < kMinStepsPerImpulse * sep_dt))
+        continue;
+      diag.add("/simulation/step/separation_dt_s",
+               "must resolve every spring impulse in at least " +
+                   format_number(kMinStepsPerImpulse) + " steps: " + format_number(sep_dt) +
+                   " s is too long for the " + format_number(acts[k].t_impulse_s) +
+                   " s impulse of /payloads/" + std::to_string(i) + "/separation/actuators/" +
+                   std::to_string(k) + " (use <= " +
+                   format_number(acts[k].t_impulse_s / kMinStepsPerImpulse) + " s)");
+      break;
+    }
   }
   // geometry at t = 0, once everything else is consistent
   if (diag.empty()) detail::check_overlaps(*sc, diag);

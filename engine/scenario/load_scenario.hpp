@@ -20,6 +20,10 @@ struct LoadResult {
 
 /// Largest scenario file accepted, bytes.
 constexpr std::size_t kMaxScenarioBytes = 64u << 20;
+/// Most payloads in a scenario (every pair of bodies is monitored: n^2 / 2 pairs).
+constexpr std::size_t kMaxPayloads = 1000;
+/// Most shapes of one body, module or dispenser.
+constexpr std::size_t kMaxShapesPerBody = 64;
 
 /// Parses and validates scenario text. base_dir resolves files the scenario names (its AOCS
 /// file); "" means the working directory.

@@ -2,6 +2,7 @@
 // orbit timelines, inline or in a file of its own.
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -171,7 +172,16 @@ void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir) {
   const auto file = o.string("file", true);
   o.finish();
   if (!file) return;
+  if (file->empty()) {
+    o.error("file", "must not be empty");
+    return;
+  }
   const std::string path = (base_dir.empty() || (*file)[0] == '/') ? *file : base_dir + "/" + *file;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    o.error("file", "the AOCS file " + path + " is a directory");
+    return;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     o.error("file", "cannot open the AOCS file " + path);

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "scenario/assembly.hpp"
+#include "scenario/load_scenario.hpp"
 #include "scenario/read_sections.hpp"
 
 namespace mast::detail {
@@ -99,6 +100,12 @@ const ModuleSpec* find_module(const UpperStageSpec& us, const std::string& name)
 void read_shapes(const json* arr, const std::string& path, Diagnostics& diag,
                  std::vector<Shape>& out) {
   if (arr == nullptr) return;
+  if (arr->size() > kMaxShapesPerBody) {
+    // the overlap check at t = 0 and the clearance monitor compare shapes pairwise
+    diag.add(path, "holds " + std::to_string(arr->size()) + " shapes; at most " +
+                       std::to_string(kMaxShapesPerBody) + " are allowed per body");
+    return;
+  }
   for (size_t i = 0; i < arr->size(); ++i) {
     JsonObject o((*arr)[i], path + "/" + std::to_string(i), diag);
     Shape s;

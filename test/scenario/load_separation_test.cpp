@@ -179,6 +179,10 @@ TEST_CASE("load_separation: separation step keys and gravity none") {
        "/simulation/step/separation_dt_s", "must be in [1e-05, 0.1] (got 0.2)"},
       {"separation_dt_s not a number", [](json& j) { step(j)["separation_dt_s"] = "1ms"; },
        "/simulation/step/separation_dt_s", "must be a number (got a string)"},
+      {"separation_dt_s too coarse for a spring impulse",
+       [](json& j) { step(j)["separation_dt_s"] = 0.1; }, "/simulation/step/separation_dt_s",
+       "must resolve every spring impulse in at least 10 steps: 0.1 s is too long for the "
+       "0.157079632679 s impulse of /payloads/0/separation/actuators/0 (use <= 0.0157079632679 s)"},
       {"pre_separation_window_s negative",
        [](json& j) { step(j)["pre_separation_window_s"] = -1; },
        "/simulation/step/pre_separation_window_s", "must be in [0, 60] (got -1)"},
@@ -201,9 +205,17 @@ TEST_CASE("load_separation: separation step keys and gravity none") {
   });
   CHECK(lo.sim.step.separation_dt_s == 1e-5);
   CHECK(lo.sim.step.pre_separation_window_s == 0.0);
+  // (0.1 s resolves cosine impulses of 1 s or more: the base's cosine springs made soft, k = 1 N/m)
   const mast::Scenario hi = load_ok([](json& j) {
     step(j)["separation_dt_s"] = 0.1;
     step(j)["pre_separation_window_s"] = 60;
+    for (auto& p : j["payloads"])
+      if (p.contains("separation") && p["separation"].contains("actuators"))
+        for (auto& a : p["separation"]["actuators"])
+          if (a.value("model", "cosine") == "cosine") {
+            a["k_npm"] = 1;
+            a.erase("t_impulse_s");
+          }
   });
   CHECK(hi.sim.step.separation_dt_s == 0.1);
   CHECK(hi.sim.step.pre_separation_window_s == 60.0);
