@@ -69,8 +69,8 @@ TEST_CASE("output safety: mast run refuses a directory with a previous run unles
 
   Cli again = mast_cli(run, dir);
   CHECK(again.status == 2);
-  CHECK_MESSAGE(again.err.find("holds the outputs of a previous run (events.csv, joint_loads.csv, "
-                               "pairs.csv, separations.csv, summary.json, trajectory.csv); use "
+  CHECK_MESSAGE(again.err.find("holds the outputs of a previous run (events.csv, geometry.json, "
+                               "joint_loads.csv, pairs.csv, separations.csv, summary.json, trajectory.csv); use "
                                "--force") != std::string::npos,
                 again.err);
   // a stale file of an older run and a file of the user's: --force removes only the former
