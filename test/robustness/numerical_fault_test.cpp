@@ -142,9 +142,10 @@ TEST_CASE("numerical faults: in a campaign a failed run is recorded and the othe
   // f_max_n of sat_a's two springs drawn with sigma 2e7 N: peaks of ~1e7 N (two springs that
   // differ) spin a body beyond 1e4 rad/s in one 2 ms step, smaller ones separate normally
   // (8 of the 12 runs fail with seed 3). The draws depend only on (seed, run), so which runs
-  // fail is fixed.
+  // fail is fixed. 21 s: the runs that do not fail spin fast (many substeps), so they are kept
+  // short.
   const std::string text = test::small_campaign_scenario_json(
-      R"([{"target": "sat_a", "parameter": "f_max_n", "sigma": 2e7}])", 40.0);
+      R"([{"target": "sat_a", "parameter": "f_max_n", "sigma": 2e7}])", 21.0);
   test::write_text(dir / "scenario.json", text);
   const LoadResult r = load_scenario_file((dir / "scenario.json").string());
   REQUIRE(r.ok());
