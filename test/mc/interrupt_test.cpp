@@ -71,7 +71,7 @@ TEST_CASE("campaign: SIGINT finishes the runs in progress, exits 130, and resume
   };
   for (const Variant v : {Variant{"group_2", 2, true}, Variant{"parent_2", 2, false},
                           Variant{"parent_1", 1, false}}) {
-    INFO("variant " << v.name);
+    INFO("variant " << std::string(v.name));
     const fs::path dir = root / v.name;
     const pid_t pid = fork();
     REQUIRE(pid >= 0);
@@ -99,7 +99,7 @@ TEST_CASE("campaign: SIGINT finishes the runs in progress, exits 130, and resume
     // what is on disk: complete rows in run order, equal to the reference's first rows
     const std::string cut = mast::test::read_text(dir / "runs.csv");
     const std::size_t rows = line_count(cut) - 1;
-    MESSAGE(v.name << ": interrupted with " << rows << " of " << kRuns << " runs");
+    MESSAGE(std::string(v.name) << ": interrupted with " << rows << " of " << kRuns << " runs");
     CHECK(rows >= 20);
     CHECK(rows < kRuns);
     REQUIRE(!cut.empty());
