@@ -281,70 +281,57 @@ MAST_API const char* mast_status_name(mast_status status) {
   return "MAST_UNKNOWN";
 }
 
-MAST_API mast_status mast_create_from_json(const char* json_text, mast_sim** out, char* errbuf,
-                                           size_t errbuf_size) {
+namespace {
+
+mast::LoadResult load_text(const std::string& text) { return mast::load_scenario_text(text); }
+mast::LoadResult load_file(const std::string& path) { return mast::load_scenario_file(path); }
+
+// the four create calls: out and the input checked, then the scenario loaded (load_scenario_text
+// or load_scenario_file) and the simulation built with the options
+mast_status create_from(const char* fn, const char* input, const char* input_name,
+                        mast::LoadResult (*load)(const std::string&),
+                        const mast_create_options* options, mast_sim** out, char* errbuf,
+                        std::size_t errbuf_size) {
   return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
     if (out == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_json: out is NULL");
+      write_errbuf(errbuf, errbuf_size, std::string(fn) + ": out is NULL");
       return MAST_INVALID_ARGUMENT;
     }
     *out = nullptr;
-    if (json_text == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_json: json_text is NULL");
+    if (input == nullptr) {
+      write_errbuf(errbuf, errbuf_size, std::string(fn) + ": " + input_name + " is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    return create(mast::load_scenario_text(json_text), nullptr, out, errbuf, errbuf_size);
+    return create(load(input), options, out, errbuf, errbuf_size);
   });
+}
+
+}  // namespace
+
+MAST_API mast_status mast_create_from_json(const char* json_text, mast_sim** out, char* errbuf,
+                                           size_t errbuf_size) {
+  return create_from("mast_create_from_json", json_text, "json_text", load_text, nullptr, out,
+                     errbuf, errbuf_size);
 }
 
 MAST_API mast_status mast_create_from_file(const char* path, mast_sim** out, char* errbuf,
                                            size_t errbuf_size) {
-  return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
-    if (out == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_file: out is NULL");
-      return MAST_INVALID_ARGUMENT;
-    }
-    *out = nullptr;
-    if (path == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_file: path is NULL");
-      return MAST_INVALID_ARGUMENT;
-    }
-    return create(mast::load_scenario_file(path), nullptr, out, errbuf, errbuf_size);
-  });
+  return create_from("mast_create_from_file", path, "path", load_file, nullptr, out, errbuf,
+                     errbuf_size);
 }
 
 MAST_API mast_status mast_create_from_json_ex(const char* json_text,
                                               const struct mast_create_options* options,
                                               mast_sim** out, char* errbuf, size_t errbuf_size) {
-  return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
-    if (out == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_json_ex: out is NULL");
-      return MAST_INVALID_ARGUMENT;
-    }
-    *out = nullptr;
-    if (json_text == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_json_ex: json_text is NULL");
-      return MAST_INVALID_ARGUMENT;
-    }
-    return create(mast::load_scenario_text(json_text), options, out, errbuf, errbuf_size);
-  });
+  return create_from("mast_create_from_json_ex", json_text, "json_text", load_text, options, out,
+                     errbuf, errbuf_size);
 }
 
 MAST_API mast_status mast_create_from_file_ex(const char* path,
                                               const struct mast_create_options* options,
                                               mast_sim** out, char* errbuf, size_t errbuf_size) {
-  return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
-    if (out == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_file_ex: out is NULL");
-      return MAST_INVALID_ARGUMENT;
-    }
-    *out = nullptr;
-    if (path == nullptr) {
-      write_errbuf(errbuf, errbuf_size, "mast_create_from_file_ex: path is NULL");
-      return MAST_INVALID_ARGUMENT;
-    }
-    return create(mast::load_scenario_file(path), options, out, errbuf, errbuf_size);
-  });
+  return create_from("mast_create_from_file_ex", path, "path", load_file, options, out, errbuf,
+                     errbuf_size);
 }
 
 MAST_API mast_status mast_dispersion_count(const mast_sim* sim, int32_t* count) {

@@ -5,7 +5,9 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <cstdlib>
 #include <string>
+#include <sys/wait.h>
 
 #include "scenario/scenario.hpp"
 
@@ -72,6 +74,34 @@ inline std::string read_text(const std::filesystem::path& p) {
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
+}
+
+/// s single-quoted for /bin/sh.
+inline std::string sh_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// What a `mast` command did: its exit status (-1 if it did not exit) and its output.
+struct CliResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `mast ARGS` (ARGS already quoted for the shell; stdin from /dev/null) with stdout and
+/// stderr captured in dir/stdout.txt and dir/stderr.txt.
+inline CliResult run_mast(const std::string& args, const std::filesystem::path& dir) {
+  const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = sh_quote(MAST_CLI_PATH) + " " + args + " </dev/null >" +
+                          sh_quote(out.string()) + " 2>" + sh_quote(err.string());
+  const int rc = std::system(cmd.c_str());
+  CliResult r;
+  r.status = rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
 }
 
 }  // namespace mast::test

@@ -19,32 +19,10 @@ namespace fs = std::filesystem;
 using mast::test::fresh_dir;
 using mast::test::read_text;
 using mast::test::write_text;
+using mast::test::CliResult;
+using mast::test::run_mast;
+using mast::test::sh_quote;
 
-// single-quoted for /bin/sh
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-// runs `mast ARGS` with stdout and stderr captured in files of dir
-CliResult run_mast(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = sh_quote(MAST_CLI_PATH) + " " + args + " >" + sh_quote(out.string()) +
-                          " 2>" + sh_quote(err.string());
-  const int rc = std::system(cmd.c_str());
-  CliResult r;
-  r.status = rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
 
 // a small valid scenario: one attached payload released at 5 s, one free flier, 20 s
 const char* const kTiny = R"({

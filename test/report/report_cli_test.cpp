@@ -11,30 +11,10 @@
 
 namespace {
 
-// a single-quoted path for /bin/sh
-std::string q(const std::filesystem::path& p) {
-  std::string s = "'";
-  s += p.string();
-  s += '\'';
-  return s;
-}
+std::string q(const std::filesystem::path& p) { return mast::test::sh_quote(p.string()); }
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-Result mast_report(const std::string& args, const std::filesystem::path& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  std::string cmd = q(MAST_CLI_PATH);
-  cmd += " report ";
-  cmd += args;
-  cmd += " >";
-  cmd += q(out);
-  cmd += " 2>";
-  cmd += q(err);
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, mast::test::read_text(out), mast::test::read_text(err)};
+mast::test::CliResult mast_report(const std::string& args, const std::filesystem::path& dir) {
+  return mast::test::run_mast("report " + args, dir);
 }
 
 }  // namespace
@@ -42,7 +22,7 @@ Result mast_report(const std::string& args, const std::filesystem::path& dir) {
 TEST_CASE("mast report: help, usage errors and bad directories") {
   const auto dir = mast::test::fresh_dir("report_cli");
   const auto empty = mast::test::fresh_dir("report_cli/empty");
-  Result r = mast_report("--help", dir);
+  mast::test::CliResult r = mast_report("--help", dir);
   CHECK(r.status == 0);
   CHECK(r.out.find("usage: mast report DIR") != std::string::npos);
   r = mast_report("", dir);

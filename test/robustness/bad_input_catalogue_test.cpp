@@ -29,29 +29,10 @@ using nlohmann::json;
 using mast::test::fresh_dir;
 using mast::test::read_text;
 using mast::test::write_text;
+using mast::test::sh_quote;
+using Cli = mast::test::CliResult;
+using mast::test::run_mast;
 
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Cli {
-  int status = -1;
-  std::string out, err;
-};
-
-Cli mast_cli(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = sh_quote(MAST_CLI_PATH) + " " + args + " </dev/null >" +
-                          sh_quote(out.string()) + " 2>" + sh_quote(err.string());
-  const int rc = std::system(cmd.c_str());
-  Cli r;
-  r.status = rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
 
 const std::string& demo_text() {
   static const std::string t =
@@ -411,7 +392,7 @@ TEST_CASE("bad-input catalogue: every case exits 2 with its JSON path and messag
     const std::string expected =
         file + ": " + (c.path.empty() ? std::string() : c.path + ": ") + "..." + c.fragment + "...";
     const auto t0 = std::chrono::steady_clock::now();
-    const Cli check = mast_cli("check " + sh_quote(file), dir);
+    const Cli check = run_mast("check " + sh_quote(file), dir);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     CHECK(check.status == 2);
     CHECK_MESSAGE(has_error_line(check.err, file, c.path, c.fragment),
@@ -423,7 +404,7 @@ TEST_CASE("bad-input catalogue: every case exits 2 with its JSON path and messag
 
     // mast run refuses the same input with the same message, and writes no outputs
     const fs::path out = dir / ("run_out_" + c.name);
-    const Cli run = mast_cli("run " + sh_quote(file) + " --quiet --out " + sh_quote(out.string()), dir);
+    const Cli run = run_mast("run " + sh_quote(file) + " --quiet --out " + sh_quote(out.string()), dir);
     CHECK(run.status == 2);
     CHECK_MESSAGE(has_error_line(run.err, file, c.path, c.fragment),
                   "expected: " << expected << "\ngot:\n" << run.err);
@@ -441,10 +422,10 @@ TEST_CASE("bad-input catalogue: an empty payload list is a valid coast of the up
   j.erase("separation_sequences");
   j["simulation"]["t_end_s"] = 60;
   write_text(dir / "coast.json", j.dump(2));
-  const Cli check = mast_cli("check " + sh_quote((dir / "coast.json").string()), dir);
+  const Cli check = run_mast("check " + sh_quote((dir / "coast.json").string()), dir);
   CHECK_MESSAGE(check.status == 0, check.err);
   CHECK(check.out.find("1 bodies (upper stage + 0 payloads") != std::string::npos);
-  const Cli run = mast_cli("run " + sh_quote((dir / "coast.json").string()) + " --quiet --out " +
+  const Cli run = run_mast("run " + sh_quote((dir / "coast.json").string()) + " --quiet --out " +
                                sh_quote((dir / "out").string()),
                            dir);
   REQUIRE_MESSAGE(run.status == 0, run.err);

@@ -26,6 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using Cli = mast::test::CliResult;
+using mast::test::run_mast;
 
 // a 600 km orbit, the upper stage alone, 100 s in 1 s steps
 std::shared_ptr<Scenario> coast_scenario() {
@@ -59,17 +61,6 @@ Caught inject(const Vec3& force_eci_n, const Vec3& torque_body_nm) {
   return c;
 }
 
-struct Cli {
-  int status = -1;
-  std::string err;
-};
-
-Cli mast_cli(const std::string& args, const fs::path& dir) {
-  const std::string cmd = "'" + std::string(MAST_CLI_PATH) + "' " + args + " >/dev/null 2>'" +
-                          (dir / "stderr.txt").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  return {rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, test::read_text(dir / "stderr.txt")};
-}
 
 }  // namespace
 
@@ -119,7 +110,7 @@ TEST_CASE("numerical faults: mast run on an absurd spring exits 3 naming body, t
   json j = json::parse(test::small_campaign_scenario_json(""));
   for (auto& a : j["payloads"][0]["separation"]["actuators"]) a["f_max_n"] = 1e12;
   test::write_text(dir / "absurd_spring.json", j.dump(2));
-  const Cli r = mast_cli("run '" + (dir / "absurd_spring.json").string() + "' --out '" +
+  const Cli r = run_mast("run '" + (dir / "absurd_spring.json").string() + "' --out '" +
                              (dir / "out").string() + "'",
                          dir);
   CHECK(r.status == 3);

@@ -23,18 +23,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using mast::test::read_text;
 using mast::test::write_text;
-
-struct Cli {
-  int status = -1;
-  std::string err;
-};
-
-Cli mast_cli(const std::string& args, const fs::path& dir) {
-  const std::string cmd = "'" + std::string(MAST_CLI_PATH) + "' " + args + " >/dev/null 2>'" +
-                          (dir / "stderr.txt").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  return {rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, read_text(dir / "stderr.txt")};
-}
+using Cli = mast::test::CliResult;
+using mast::test::run_mast;
 
 std::vector<std::string> leftovers(const fs::path& dir) {
   std::vector<std::string> v;
@@ -63,11 +53,11 @@ TEST_CASE("output safety: mast run refuses a directory with a previous run unles
   const fs::path sc = dir / "scenario.json";
   write_text(sc, mast::test::small_campaign_scenario_json("", 30.0));
   const std::string run = "run '" + sc.string() + "' --quiet --out '" + (dir / "out").string() + "'";
-  REQUIRE(mast_cli(run, dir).status == 0);
+  REQUIRE(run_mast(run, dir).status == 0);
   CHECK(leftovers(dir / "out").empty());
   const std::string first = read_text(dir / "out" / "trajectory.csv");
 
-  Cli again = mast_cli(run, dir);
+  Cli again = run_mast(run, dir);
   CHECK(again.status == 2);
   CHECK_MESSAGE(again.err.find("holds the outputs of a previous run (events.csv, geometry.json, "
                                "joint_loads.csv, pairs.csv, separations.csv, summary.json, trajectory.csv); use "
@@ -76,16 +66,16 @@ TEST_CASE("output safety: mast run refuses a directory with a previous run unles
   // a stale file of an older run and a file of the user's: --force removes only the former
   write_text(dir / "out" / "pairs.csv.part", "stale");
   write_text(dir / "out" / "notes.txt", "mine");
-  REQUIRE(mast_cli(run + " --force", dir).status == 0);
+  REQUIRE(run_mast(run + " --force", dir).status == 0);
   CHECK(read_text(dir / "out" / "trajectory.csv") == first);
   CHECK(read_text(dir / "out" / "notes.txt") == "mine");
   CHECK(leftovers(dir / "out").empty());
   // a directory with other files only is fine; a file in the way is not
   fs::create_directories(dir / "other");
   write_text(dir / "other" / "readme.txt", "x");
-  CHECK(mast_cli("run '" + sc.string() + "' --quiet --out '" + (dir / "other").string() + "'", dir)
+  CHECK(run_mast("run '" + sc.string() + "' --quiet --out '" + (dir / "other").string() + "'", dir)
             .status == 0);
-  Cli file = mast_cli("run '" + sc.string() + "' --quiet --out '" + sc.string() + "'", dir);
+  Cli file = run_mast("run '" + sc.string() + "' --quiet --out '" + sc.string() + "'", dir);
   CHECK(file.status == 2);
   CHECK(file.err.find("exists and is not a directory") != std::string::npos);
 }
@@ -119,10 +109,10 @@ TEST_CASE("output safety: a run killed mid-way leaves no truncated output") {
   for (const char* name : {"summary.json", "trajectory.csv", "events.csv", "pairs.csv"})
     CHECK_MESSAGE(!fs::exists(out / name), name);
   // and the next run there must say what it replaces
-  const Cli next = mast_cli("run '" + sc.string() + "' --quiet --t-end 5 --out '" + out.string() + "'", dir);
+  const Cli next = run_mast("run '" + sc.string() + "' --quiet --t-end 5 --out '" + out.string() + "'", dir);
   CHECK(next.status == 2);
   CHECK(next.err.find("trajectory.csv.part") != std::string::npos);
-  CHECK(mast_cli("run '" + sc.string() + "' --quiet --t-end 5 --force --out '" + out.string() + "'",
+  CHECK(run_mast("run '" + sc.string() + "' --quiet --t-end 5 --force --out '" + out.string() + "'",
                  dir).status == 0);
   CHECK(leftovers(out).empty());
 }
@@ -135,26 +125,26 @@ TEST_CASE("output safety: mast mc, replay and merge refuse to mix campaigns") {
                      30.0));
   const std::string mc = "mc '" + sc.string() + "' --runs 3 --threads 1 --quiet --out '" +
                          (dir / "c").string() + "'";
-  REQUIRE(mast_cli(mc, dir).status == 0);
+  REQUIRE(run_mast(mc, dir).status == 0);
   const std::string runs = read_text(dir / "c" / "runs.csv");
-  Cli again = mast_cli(mc, dir);
+  Cli again = run_mast(mc, dir);
   CHECK(again.status == 2);
   CHECK(again.err.find("holds the outputs of a previous run (campaign.json, mc_summary.json, "
                        "runs.csv)") != std::string::npos);
-  CHECK(mast_cli(mc + " --resume", dir).status == 0);
-  CHECK(mast_cli(mc + " --force", dir).status == 0);
+  CHECK(run_mast(mc + " --resume", dir).status == 0);
+  CHECK(run_mast(mc + " --force", dir).status == 0);
   CHECK(read_text(dir / "c" / "runs.csv") == runs);
-  CHECK(mast_cli(mc + " --force --resume", dir).status == 64);
+  CHECK(run_mast(mc + " --force --resume", dir).status == 64);
   CHECK(leftovers(dir / "c").empty());
   // replay into the same directory twice
   const std::string replay = "replay '" + (dir / "c").string() + "' --run 1 --quiet";
-  REQUIRE(mast_cli(replay, dir).status == 0);
-  CHECK(mast_cli(replay, dir).status == 2);
-  CHECK(mast_cli(replay + " --force", dir).status == 0);
+  REQUIRE(run_mast(replay, dir).status == 0);
+  CHECK(run_mast(replay, dir).status == 2);
+  CHECK(run_mast(replay + " --force", dir).status == 0);
   // merge into a shard, or over another campaign
-  Cli into_shard = mast_cli("merge '" + (dir / "c").string() + "' --out '" + (dir / "c").string() + "'", dir);
+  Cli into_shard = run_mast("merge '" + (dir / "c").string() + "' --out '" + (dir / "c").string() + "'", dir);
   CHECK(into_shard.status == 2);
   CHECK(into_shard.err.find("is one of the shards") != std::string::npos);
-  REQUIRE(mast_cli("merge '" + (dir / "c").string() + "' --quiet --out '" + (dir / "m").string() + "'", dir).status == 0);
-  CHECK(mast_cli("merge '" + (dir / "c").string() + "' --quiet --out '" + (dir / "m").string() + "'", dir).status == 2);
+  REQUIRE(run_mast("merge '" + (dir / "c").string() + "' --quiet --out '" + (dir / "m").string() + "'", dir).status == 0);
+  CHECK(run_mast("merge '" + (dir / "c").string() + "' --quiet --out '" + (dir / "m").string() + "'", dir).status == 2);
 }
