@@ -18,6 +18,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(doctest REQUIRED)
 
 set(MAST_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports -Wrestrict on plain std::string concatenation at -O2 (a false positive in
+# libstdc++'s inlined copies, GCC bug 105329): off for GCC so that real warnings stand out
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND MAST_WARNINGS -Wno-restrict)
+endif()
 
 # version header generated from the project version
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/mast/version.hpp @ONLY)
