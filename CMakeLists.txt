@@ -74,25 +74,22 @@ endif()
 # tests
 enable_testing()
 file(GLOB_RECURSE MAST_TEST_SOURCES CONFIGURE_DEPENDS test/*.cpp)
-add_executable(mast_tests ${MAST_TEST_SOURCES})
-target_compile_options(mast_tests PRIVATE ${MAST_WARNINGS})
-target_compile_definitions(mast_tests PRIVATE
-  MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAST_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  MAST_CLI_PATH="$<TARGET_FILE:mast>")
-target_include_directories(mast_tests PRIVATE ${CMAKE_SOURCE_DIR}/test)
-target_link_libraries(mast_tests PRIVATE mast_static doctest::doctest)
-add_dependencies(mast_tests mast)
+# a doctest executable of the suite: sources (and EXCLUDE_FROM_ALL) in ARGN
+function(mast_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${MAST_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAST_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    MAST_CLI_PATH="$<TARGET_FILE:mast>")
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/test)
+  target_link_libraries(${name} PRIVATE mast_static doctest::doctest)
+  add_dependencies(${name} mast)
+endfunction()
+mast_test_executable(mast_tests ${MAST_TEST_SOURCES})
 # the concurrent parts only (campaign workers, interrupts), for the ThreadSanitizer build
 # (make test-tsan): the suite's other files need not be compiled there
 file(GLOB MAST_MC_TEST_SOURCES CONFIGURE_DEPENDS test/mc/*.cpp)
-add_executable(mast_tests_mc EXCLUDE_FROM_ALL test/test_main.cpp ${MAST_MC_TEST_SOURCES})
-target_compile_options(mast_tests_mc PRIVATE ${MAST_WARNINGS})
-target_compile_definitions(mast_tests_mc PRIVATE
-  MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MAST_BINARY_DIR="${CMAKE_BINARY_DIR}"
-  MAST_CLI_PATH="$<TARGET_FILE:mast>")
-target_include_directories(mast_tests_mc PRIVATE ${CMAKE_SOURCE_DIR}/test)
-target_link_libraries(mast_tests_mc PRIVATE mast_static doctest::doctest)
-add_dependencies(mast_tests_mc mast)
+mast_test_executable(mast_tests_mc EXCLUDE_FROM_ALL test/test_main.cpp ${MAST_MC_TEST_SOURCES})
 # one CTest test per test source file (doctest's -sf filter): test names may hold commas and
 # semicolons, which doctest_discover_tests would turn into filters that match nothing
 foreach(test_source ${MAST_TEST_SOURCES})

@@ -35,8 +35,7 @@ struct mast_sim {
   bool failed = false;
   std::string failure;  // the numerical failure's message while failed
   std::size_t event_cursor = 0;
-  // the Monte Carlo draw the scenario was made with (MAST_CREATE_DISPERSED)
-  bool dispersed = false;
+  // the Monte Carlo draw the scenario was made with (MAST_CREATE_DISPERSED; seed 0 otherwise)
   mast::DrawRecord draw;
   mutable std::string errmsg;
 };
@@ -135,6 +134,17 @@ mast_status check_index(const mast_sim* s, const char* fn, const char* what, int
   return MAST_OK;
 }
 
+mast_status check_body(const mast_sim* s, const char* fn, int32_t index) {
+  return check_index(s, fn, "body", index, static_cast<std::size_t>(s->sim->body_count()));
+}
+
+// the sim is failed until mast_reset; the call reports why
+mast_status mark_failed(mast_sim* s, const char* fn, const std::string& why) {
+  s->failed = true;
+  s->failure = why;
+  return fail(s, MAST_NUMERICAL_FAILURE, std::string(fn) + ": " + why);
+}
+
 // runs a call that advances the sim: refused when failed, a numerical failure makes it failed
 template <class F>
 mast_status advancing(mast_sim* s, const char* fn, F&& f) {
@@ -146,13 +156,9 @@ mast_status advancing(mast_sim* s, const char* fn, F&& f) {
     try {
       return f();
     } catch (const mast::NumericalFailure& e) {
-      s->failed = true;
-      s->failure = e.what();
-      return fail(s, MAST_NUMERICAL_FAILURE, std::string(fn) + ": " + s->failure);
+      return mark_failed(s, fn, e.what());
     } catch (const mast::OdeError& e) {
-      s->failed = true;
-      s->failure = std::string("ODE: ") + e.what();
-      return fail(s, MAST_NUMERICAL_FAILURE, std::string(fn) + ": " + s->failure);
+      return mark_failed(s, fn, std::string("ODE: ") + e.what());
     }
   });
 }
@@ -182,6 +188,13 @@ bool read_options(const T* in, std::size_t min_size, T& out, std::string& err, c
   return true;
 }
 
+// a scenario's load errors, one per line, for an errbuf
+std::string load_errors_text(const mast::LoadResult& r) {
+  std::string text;
+  for (const mast::Diagnostic& d : r.errors) text += mast::format_diagnostic(d) + "\n";
+  return text.empty() ? "the scenario does not load\n" : text;
+}
+
 mast_status create(mast::LoadResult r, const mast_create_options* options, mast_sim** out,
                    char* errbuf, std::size_t errbuf_size) {
   mast_create_options opt;
@@ -199,10 +212,7 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
     return MAST_INVALID_ARGUMENT;
   }
   if (!r.ok()) {
-    std::string text;
-    for (const mast::Diagnostic& d : r.errors) text += mast::format_diagnostic(d) + "\n";
-    if (text.empty()) text = "the scenario does not load\n";
-    write_errbuf(errbuf, errbuf_size, text);
+    write_errbuf(errbuf, errbuf_size, load_errors_text(r));
     return MAST_INVALID_SCENARIO;
   }
   auto h = std::make_unique<mast_sim>();
@@ -214,7 +224,6 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
       write_errbuf(errbuf, errbuf_size, std::string("run ") + std::to_string(opt.run) + ": " + e.what());
       return MAST_INVALID_SCENARIO;
     }
-    h->dispersed = true;
   }
   try {
     h->sim = std::make_unique<mast::Simulation>(h->scenario);
@@ -228,8 +237,10 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
   return MAST_OK;
 }
 
+// runs a call without a handle (create, batch Monte Carlo), every exception turned into
+// MAST_ERROR with its message in errbuf
 template <class F>
-mast_status create_guarded(mast_sim** out, char* errbuf, std::size_t errbuf_size, F&& f) {
+mast_status errbuf_guarded(char* errbuf, std::size_t errbuf_size, F&& f) {
   try {
     return f();
   } catch (const std::exception& e) {
@@ -237,7 +248,6 @@ mast_status create_guarded(mast_sim** out, char* errbuf, std::size_t errbuf_size
   } catch (...) {
     write_errbuf(errbuf, errbuf_size, "internal error");
   }
-  if (out != nullptr) *out = nullptr;
   return MAST_ERROR;
 }
 
@@ -292,7 +302,7 @@ mast_status create_from(const char* fn, const char* input, const char* input_nam
                         mast::LoadResult (*load)(const std::string&),
                         const mast_create_options* options, mast_sim** out, char* errbuf,
                         std::size_t errbuf_size) {
-  return create_guarded(out, errbuf, errbuf_size, [&]() -> mast_status {
+  return errbuf_guarded(errbuf, errbuf_size, [&]() -> mast_status {
     if (out == nullptr) {
       write_errbuf(errbuf, errbuf_size, std::string(fn) + ": out is NULL");
       return MAST_INVALID_ARGUMENT;
@@ -354,7 +364,7 @@ MAST_API mast_status mast_dispersion(const mast_sim* sim, int32_t k, const char*
 MAST_API mast_status mast_run_seed(const mast_sim* sim, uint64_t* seed) {
   MAST_CHECK_SIM(sim);
   MAST_CHECK_OUT(sim, seed, "mast_run_seed");
-  *seed = sim->dispersed ? sim->draw.seed : 0;
+  *seed = sim->draw.seed;
   return ok(sim);
 }
 
@@ -380,9 +390,7 @@ MAST_API mast_status mast_reset(mast_sim* sim) {
     try {
       sim->sim->reset();
     } catch (const mast::NumericalFailure& e) {
-      sim->failed = true;
-      sim->failure = e.what();
-      return fail(sim, MAST_NUMERICAL_FAILURE, std::string("mast_reset: ") + e.what());
+      return mark_failed(sim, "mast_reset", e.what());
     }
     return ok(sim);
   });
@@ -470,9 +478,7 @@ MAST_API mast_status mast_body_index(const mast_sim* sim, const char* name, int3
 MAST_API mast_status mast_body_name(const mast_sim* sim, int32_t index, const char** name) {
   MAST_CHECK_SIM(sim);
   MAST_CHECK_OUT(sim, name, "mast_body_name");
-  const int n = sim->sim->body_count();
-  if (mast_status st = check_index(sim, "mast_body_name", "body", index, static_cast<std::size_t>(n)))
-    return st;
+  if (mast_status st = check_body(sim, "mast_body_name", index)) return st;
   *name = sim->sim->body_name(index).c_str();
   return ok(sim);
 }
@@ -480,9 +486,7 @@ MAST_API mast_status mast_body_name(const mast_sim* sim, int32_t index, const ch
 MAST_API mast_status mast_body_state(const mast_sim* sim, int32_t index, struct mast_body_state* out) {
   MAST_CHECK_SIM(sim);
   MAST_CHECK_OUT(sim, out, "mast_body_state");
-  const int n = sim->sim->body_count();
-  if (mast_status st = check_index(sim, "mast_body_state", "body", index, static_cast<std::size_t>(n)))
-    return st;
+  if (mast_status st = check_body(sim, "mast_body_state", index)) return st;
   return guarded(sim, "mast_body_state", [&]() -> mast_status {
     const mast::BodyStateEci s = sim->sim->body_state_eci(index);
     copy3(s.pos_eci_m, out->pos_eci_m);
@@ -500,10 +504,7 @@ MAST_API mast_status mast_body_state_lvlh(const mast_sim* sim, int32_t index,
                                           struct mast_body_state_lvlh* out) {
   MAST_CHECK_SIM(sim);
   MAST_CHECK_OUT(sim, out, "mast_body_state_lvlh");
-  const int n = sim->sim->body_count();
-  if (mast_status st =
-          check_index(sim, "mast_body_state_lvlh", "body", index, static_cast<std::size_t>(n)))
-    return st;
+  if (mast_status st = check_body(sim, "mast_body_state_lvlh", index)) return st;
   return guarded(sim, "mast_body_state_lvlh", [&]() -> mast_status {
     const mast::BodyStateEci us = sim->sim->body_state_eci(0);
     const mast::BodyStateEci b = sim->sim->body_state_eci(index);
@@ -640,9 +641,7 @@ MAST_API mast_status mast_joint_load(const mast_sim* sim, int32_t k, struct mast
 
 MAST_API mast_status mast_separate_now(mast_sim* sim, int32_t body) {
   MAST_CHECK_SIM(sim);
-  const int n = sim->sim->body_count();
-  if (mast_status st = check_index(sim, "mast_separate_now", "body", body, static_cast<std::size_t>(n)))
-    return st;
+  if (mast_status st = check_body(sim, "mast_separate_now", body)) return st;
   return advancing(sim, "mast_separate_now", [&]() -> mast_status {
     if (!sim->sim->command_separation(body))
       return fail(sim, MAST_NOT_ATTACHED,
@@ -655,10 +654,7 @@ MAST_API mast_status mast_separate_now(mast_sim* sim, int32_t body) {
 MAST_API mast_status mast_apply_host_force(mast_sim* sim, int32_t body, const double force_eci_n[3],
                                            const double torque_body_nm[3]) {
   MAST_CHECK_SIM(sim);
-  const int n = sim->sim->body_count();
-  if (mast_status st =
-          check_index(sim, "mast_apply_host_force", "body", body, static_cast<std::size_t>(n)))
-    return st;
+  if (mast_status st = check_body(sim, "mast_apply_host_force", body)) return st;
   if ((force_eci_n != nullptr && !finite3(force_eci_n)) ||
       (torque_body_nm != nullptr && !finite3(torque_body_nm)))
     return fail(sim, MAST_INVALID_ARGUMENT, "mast_apply_host_force: a component is not finite");
@@ -742,9 +738,7 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
     return MAST_INVALID_ARGUMENT;
   }
   if (!r.ok()) {
-    std::string t;
-    for (const mast::Diagnostic& d : r.errors) t += mast::format_diagnostic(d) + "\n";
-    write_errbuf(errbuf, errbuf_size, t.empty() ? "the scenario does not load\n" : t);
+    write_errbuf(errbuf, errbuf_size, load_errors_text(r));
     return MAST_INVALID_SCENARIO;
   }
   mast::CampaignOptions c;
@@ -788,17 +782,6 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
   return MAST_OK;
 }
 
-mast_status mc_guarded(char* errbuf, std::size_t errbuf_size, const std::function<mast_status()>& f) {
-  try {
-    return f();
-  } catch (const std::exception& e) {
-    write_errbuf(errbuf, errbuf_size, std::string("internal error: ") + e.what());
-  } catch (...) {
-    write_errbuf(errbuf, errbuf_size, "internal error");
-  }
-  return MAST_ERROR;
-}
-
 }  // namespace
 
 extern "C" {
@@ -806,23 +789,21 @@ extern "C" {
 MAST_API mast_status mast_mc_run_file(const char* path, const struct mast_mc_options* options,
                                       struct mast_mc_result* result, char* errbuf,
                                       size_t errbuf_size) {
-  return mc_guarded(errbuf, errbuf_size, [&]() -> mast_status {
+  return errbuf_guarded(errbuf, errbuf_size, [&]() -> mast_status {
     if (path == nullptr) {
       write_errbuf(errbuf, errbuf_size, "mast_mc_run_file: path is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return mc_run(mast::load_scenario_file(path), path, text.str(), options, result, errbuf,
-                  errbuf_size);
+    mast::LoadResult r = mast::load_scenario_file(path);
+    const std::string text = std::move(r.text);
+    return mc_run(std::move(r), path, text, options, result, errbuf, errbuf_size);
   });
 }
 
 MAST_API mast_status mast_mc_run_json(const char* json_text, const struct mast_mc_options* options,
                                       struct mast_mc_result* result, char* errbuf,
                                       size_t errbuf_size) {
-  return mc_guarded(errbuf, errbuf_size, [&]() -> mast_status {
+  return errbuf_guarded(errbuf, errbuf_size, [&]() -> mast_status {
     if (json_text == nullptr) {
       write_errbuf(errbuf, errbuf_size, "mast_mc_run_json: json_text is NULL");
       return MAST_INVALID_ARGUMENT;

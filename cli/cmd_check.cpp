@@ -1,6 +1,7 @@
 // mast check SCENARIO
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "commands.hpp"
 #include "scenario/assembly.hpp"
@@ -15,6 +16,14 @@ constexpr const char* kHelp =
     "Validates a scenario file (scenarios/SCHEMA.md). Prints every error with its JSON path\n"
     "and exits 2, or prints \"ok\" with a one-line summary, the assembled upper stage (mass,\n"
     "CoG and inertia of every part and of the whole) and the routing table, and exits 0.\n";
+}
+
+bool parse_positive(const std::string& s, double& out) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0' || !(v > 0.0)) return false;
+  out = v;
+  return true;
 }
 
 void print_load_errors(const std::string& source, const std::vector<Diagnostic>& errors) {

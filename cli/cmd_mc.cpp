@@ -19,7 +19,6 @@
 #include "core/errors.hpp"
 #include "out_dir.hpp"
 #include "mc/campaign.hpp"
-#include "output/geometry_json.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
@@ -100,10 +99,7 @@ std::shared_ptr<const Scenario> load_with_digest(const std::string& path, std::s
     print_load_errors(path, r.errors);
     return nullptr;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  digest = text_digest(s.str());
+  digest = text_digest(r.text);
   return r.scenario;
 }
 
@@ -333,15 +329,11 @@ int cmd_replay(const std::vector<std::string>& args) {
     RunInfo ri;
     McStatus status = McStatus::kOk;
     const auto t0 = std::chrono::steady_clock::now();
-    TrajectoryCsvWriter traj((out / "trajectory.csv").string());
-    PairsCsvWriter pairs((out / "pairs.csv").string());
+    RunStreams streams(out.string());
     std::unique_ptr<Simulation> sim;
     try {
       sim = std::make_unique<Simulation>(sc);
-      sim->set_sampler([&](const Simulation& s) {
-        traj.sample(s);
-        pairs.sample(s);
-      });
+      streams.attach(*sim);
       sim->run_to_end();
       if (sim->stopped_by_collision()) {
         ri.status = RunStatus::kCollision;
@@ -353,18 +345,11 @@ int cmd_replay(const std::vector<std::string>& args) {
       status = McStatus::kNumericalFailure;
     }
     ri.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    traj.close();
-    pairs.close();
+    streams.close();
     write_file_atomically((out / "run.csv").string(),
                           header + runs_csv_row(layout, *run, draws, sim.get(), status, ri.message).line +
                               "\n");
-    if (sim) {
-      write_file_atomically((out / "events.csv").string(), events_csv(sim->events()));
-      write_file_atomically((out / "separations.csv").string(), separations_csv(*sim));
-      write_file_atomically((out / "joint_loads.csv").string(), joint_loads_csv(*sim));
-      write_file_atomically((out / "summary.json").string(), summary_json(*sim, ri));
-      write_file_atomically((out / "geometry.json").string(), geometry_json(*sim));
-    }
+    if (sim) write_run_files(out.string(), *sim, ri);
     if (!quiet)
       std::printf("run %lld of %s (seed %llu): %s at %g s; outputs in %s\n", *run,
                   info.scenario_path.c_str(), static_cast<unsigned long long>(draws.seed),

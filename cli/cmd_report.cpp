@@ -64,9 +64,8 @@ int cmd_report(const std::vector<std::string>& args) {
     if (a == "--scenario" && i + 1 < args.size()) {
       scenario = args[++i];
     } else if (a == "--max-mb" && i + 1 < args.size()) {
-      char* end = nullptr;
-      const double mb = std::strtod(args[++i].c_str(), &end);
-      if (end == args[i].c_str() || *end != '\0' || !(mb > 0.0)) {
+      double mb = 0.0;
+      if (!parse_positive(args[++i], mb)) {
         std::fprintf(stderr, "mast report: --max-mb needs a positive number (got '%s')\n",
                      args[i].c_str());
         return kUsage;

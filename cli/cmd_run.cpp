@@ -9,7 +9,6 @@
 
 #include "commands.hpp"
 #include "core/errors.hpp"
-#include "output/geometry_json.hpp"
 #include "out_dir.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
@@ -81,9 +80,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
     } else if (a == "--force") {
       r.force = true;
     } else if (a == "--t-end" && i + 1 < args.size()) {
-      char* end = nullptr;
-      const double t = std::strtod(args[++i].c_str(), &end);
-      if (end == args[i].c_str() || *end != '\0' || !(t > 0.0)) {
+      double t = 0.0;
+      if (!parse_positive(args[++i], t)) {
         std::fprintf(stderr, "mast run: --t-end needs a positive number of seconds (got '%s')\n",
                      args[i].c_str());
         return std::nullopt;
@@ -131,17 +129,13 @@ int cmd_run(const std::vector<std::string>& args) {
   RunInfo info;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    TrajectoryCsvWriter traj((dir / "trajectory.csv").string());
-    PairsCsvWriter pairs((dir / "pairs.csv").string());
+    RunStreams streams(dir.string());
     std::unique_ptr<Simulation> sim;
     try {
       SimulationOptions so;
       so.brute_force = ra->brute_force;
       sim = std::make_unique<Simulation>(r.scenario, so);
-      sim->set_sampler([&](const Simulation& s) {
-        traj.sample(s);
-        pairs.sample(s);
-      });
+      streams.attach(*sim);
       sim->run_to_end();
       if (sim->stopped_by_collision()) info.status = RunStatus::kCollision;
     } catch (const NumericalFailure& e) {
@@ -149,15 +143,8 @@ int cmd_run(const std::vector<std::string>& args) {
       info.message = e.what();
     }
     info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    traj.close();
-    pairs.close();
-    if (sim) {
-      write_file_atomically((dir / "events.csv").string(), events_csv(sim->events()));
-      write_file_atomically((dir / "separations.csv").string(), separations_csv(*sim));
-      write_file_atomically((dir / "joint_loads.csv").string(), joint_loads_csv(*sim));
-      write_file_atomically((dir / "summary.json").string(), summary_json(*sim, info));
-      write_file_atomically((dir / "geometry.json").string(), geometry_json(*sim));
-    }
+    streams.close();
+    if (sim) write_run_files(dir.string(), *sim, info);
     if (info.status == RunStatus::kNumericalFailure) {
       std::fprintf(stderr, "mast run: numerical failure: %s\n", info.message.c_str());
       return kNumericalFailure;

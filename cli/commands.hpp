@@ -23,6 +23,9 @@ int write_report_for(const std::string& dir, bool quiet);
 void print_assembly(const Scenario& sc);
 void print_routing(const Scenario& sc);
 
+/// A command-line number: the whole of s, finite and > 0.
+bool parse_positive(const std::string& s, double& out);
+
 /// Prints "SOURCE: message" lines for every load error to stderr.
 void print_load_errors(const std::string& source, const std::vector<Diagnostic>& errors);
 

@@ -104,4 +104,11 @@ inline CliResult run_mast(const std::string& args, const std::filesystem::path& 
   return r;
 }
 
+/// Runs `mast ARGS` (as run_mast) with its output discarded: its exit status.
+inline int mast_exit_status(const std::string& args) {
+  const int rc =
+      std::system((sh_quote(MAST_CLI_PATH) + " " + args + " </dev/null >/dev/null 2>&1").c_str());
+  return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
 }  // namespace mast::test

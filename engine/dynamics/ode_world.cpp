@@ -67,6 +67,13 @@ dBodyID OdeWorld::add_body(const RigidState& s, const InertialParams& ip) {
   dMassSetParameters(&m, ip.mass_kg, 0, 0, 0, i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2),
                      i(1, 2));
   dBodySetMass(b, &m);
+  set_body_state(b, s);
+  dBodySetGyroscopicMode(b, 1);
+  bodies_.push_back(b);
+  return b;
+}
+
+void OdeWorld::set_body_state(dBodyID b, const RigidState& s) {
   dBodySetPosition(b, s.pos_m.x(), s.pos_m.y(), s.pos_m.z());
   dBodySetLinearVel(b, s.vel_mps.x(), s.vel_mps.y(), s.vel_mps.z());
   const Quat& q = s.quat_body_to_eci;
@@ -75,9 +82,6 @@ dBodyID OdeWorld::add_body(const RigidState& s, const InertialParams& ip) {
   // ODE keeps angular velocity in world axes
   const Vec3 w = q * s.rate_body_radps;
   dBodySetAngularVel(b, w.x(), w.y(), w.z());
-  dBodySetGyroscopicMode(b, 1);
-  bodies_.push_back(b);
-  return b;
 }
 
 RigidState OdeWorld::read_body(dBodyID b) {

@@ -27,6 +27,8 @@ class OdeWorld {
 
   /// Creates an ODE body with a rigid state and mass properties (inertia about the CoG).
   dBodyID add_body(const RigidState& s, const InertialParams& ip);
+  /// Sets a body's position, velocity, orientation and rates from a rigid state.
+  static void set_body_state(dBodyID b, const RigidState& s);
   /// Reads a body's state back in MAST's conventions.
   static RigidState read_body(dBodyID b);
   /// Destroys a body (its joints must have been removed first).
@@ -42,8 +44,6 @@ class OdeWorld {
   void clear();
   /// Number of bodies in the world.
   int body_count() const { return static_cast<int>(bodies_.size()); }
-  /// Number of joints in the world.
-  int joint_count() const { return static_cast<int>(joints_.size()); }
   /// Advances the world by dt_s with dWorldStep (deterministic; QuickStep is not used).
   /// The joints' error reduction is scaled by dt_s / nominal_dt_s (at most 1), so that a step
   /// shorter than the nominal one does not correct joint drift with a large velocity (ODE

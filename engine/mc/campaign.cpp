@@ -101,9 +101,8 @@ bool stop_requested(const volatile std::sig_atomic_t* stop) {
 
 // Runs [start, end) on n worker processes (worker w takes start + w, start + w + n, ...),
 // each sending its rows over a pipe; deliver(run, line) is called in the parent as rows
-// arrive; deliver returns false to cancel (the workers are then ended at once). Processes rather
-// than threads: every ODE world of one process steps through ODE's one process-wide default
-// threading implementation, which is not safe to share between threads.
+// arrive; deliver returns false to cancel (the workers are then ended at once, which processes
+// allow and threads would not).
 // A stop request (*stop, or SIGINT in a worker) lets every worker finish its current run and
 // start no other; the parent forwards its own request to the workers as SIGINT.
 void run_worker_processes(int n, std::int64_t start, std::int64_t end,

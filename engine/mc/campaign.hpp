@@ -43,9 +43,8 @@ struct CampaignOptions {
   std::uint64_t seed = 1;
   /// Runs [run_begin, run_end).
   std::int64_t run_begin = 0, run_end = 0;
-  /// Workers (>= 1): 1 runs in this process; more fork worker processes, each with its own ODE
-  /// (ODE 0.16 steps every world of a process through one shared default threading
-  /// implementation, which two threads must not use at once).
+  /// Workers (>= 1): 1 runs in this process; more fork worker processes (a worker can be ended
+  /// at once on a cancel, and SIGINT reaches each worker's run loop).
   int threads = 1;
   std::string out_dir;
   /// Continue the campaign in out_dir: keep its complete rows, run only the missing runs.

@@ -149,12 +149,6 @@ RunRow RunSimulator::run(const Scenario& nominal, std::uint64_t campaign_seed, s
                       sim_->stopped_by_collision() ? McStatus::kCollision : McStatus::kOk, "");
 }
 
-RunRow simulate_run(const Scenario& nominal, const RunsLayout& l, std::uint64_t campaign_seed,
-                    std::int64_t run) {
-  RunSimulator w(l);
-  return w.run(nominal, campaign_seed, run);
-}
-
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> f;
   size_t start = 0;

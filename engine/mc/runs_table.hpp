@@ -70,9 +70,6 @@ class RunSimulator {
   std::unique_ptr<Simulation> sim_;
 };
 
-/// One run with a Simulation of its own (RunSimulator::run on a new RunSimulator).
-RunRow simulate_run(const Scenario& nominal, const RunsLayout& l, std::uint64_t campaign_seed,
-                    std::int64_t run);
 
 /// A runs.csv read back: header and complete rows (fields split on commas).
 struct RunsTable {

@@ -1,5 +1,7 @@
 #include "output/run_outputs.hpp"
 
+#include "output/geometry_json.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -303,6 +305,31 @@ std::string summary_json(const Simulation& sim, const RunInfo& info) {
                       {"detail", e.detail}});
   j["events"] = events;
   return j.dump(2) + "\n";
+}
+
+RunStreams::RunStreams(const std::string& dir)
+    : trajectory((std::filesystem::path(dir) / "trajectory.csv").string()),
+      pairs((std::filesystem::path(dir) / "pairs.csv").string()) {}
+
+void RunStreams::attach(Simulation& sim) {
+  sim.set_sampler([this](const Simulation& s) {
+    trajectory.sample(s);
+    pairs.sample(s);
+  });
+}
+
+void RunStreams::close() {
+  trajectory.close();
+  pairs.close();
+}
+
+void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info) {
+  const std::filesystem::path d(dir);
+  write_file_atomically((d / "events.csv").string(), events_csv(sim.events()));
+  write_file_atomically((d / "separations.csv").string(), separations_csv(sim));
+  write_file_atomically((d / "joint_loads.csv").string(), joint_loads_csv(sim));
+  write_file_atomically((d / "summary.json").string(), summary_json(sim, info));
+  write_file_atomically((d / "geometry.json").string(), geometry_json(sim));
 }
 
 }  // namespace mast

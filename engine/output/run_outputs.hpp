@@ -79,4 +79,19 @@ std::string joint_loads_csv(const Simulation& sim);
 /// elements, separations, events.
 std::string summary_json(const Simulation& sim, const RunInfo& info);
 
+/// A run's streamed outputs in dir: trajectory.csv and pairs.csv, written at each of the
+/// simulation's samples once attach() has set its sampler (the streams must outlive the run).
+struct RunStreams {
+  explicit RunStreams(const std::string& dir);
+  void attach(Simulation& sim);
+  /// As TrajectoryCsvWriter::close, for both.
+  void close();
+  TrajectoryCsvWriter trajectory;
+  PairsCsvWriter pairs;
+};
+
+/// A run's other outputs in dir, each written atomically: events.csv, separations.csv,
+/// joint_loads.csv, summary.json and geometry.json.
+void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info);
+
 }  // namespace mast

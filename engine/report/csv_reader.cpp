@@ -44,38 +44,11 @@ std::vector<std::string> split_csv_record(const std::string& line) {
 }
 
 CsvTable read_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  CsvStream csv(path);
   CsvTable t;
-  std::size_t pos = 0, line_no = 0;
-  bool header = true;
-  while (pos < text.size()) {
-    // a record ends at a newline outside quotes
-    std::size_t end = pos;
-    bool quoted = false;
-    while (end < text.size() && (quoted || text[end] != '\n')) {
-      if (text[end] == '"') quoted = !quoted;
-      ++end;
-    }
-    ++line_no;
-    if (end == text.size()) break;  // no newline: a truncated last record
-    std::vector<std::string> fields = split_csv_record(text.substr(pos, end - pos));
-    pos = end + 1;
-    if (header) {
-      t.header = std::move(fields);
-      header = false;
-      continue;
-    }
-    if (fields.size() != t.header.size())
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": " +
-                               std::to_string(fields.size()) + " fields, the header has " +
-                               std::to_string(t.header.size()));
-    t.rows.push_back(std::move(fields));
-  }
-  if (header) throw std::runtime_error(path + " has no header line");
+  t.header = csv.header();
+  std::vector<std::string> row;
+  while (csv.next(row)) t.rows.push_back(row);
   return t;
 }
 

@@ -10,6 +10,7 @@
 
 #include "mc/runs_table.hpp"
 #include "output/run_outputs.hpp"
+#include "report/io.hpp"
 
 namespace mast::report {
 
@@ -17,14 +18,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // text inlined in a <script> element must not close it
 std::string script_safe(std::string s) {
@@ -66,26 +59,43 @@ JsLibraries read_js_libraries(const std::string& js_dir) {
   return {read_text(three), read_text(chart)};
 }
 
-std::string report_html(const std::string& page_data_json, const JsLibraries& libs) {
+namespace {
+
+constexpr const char* kDataToken = "@@MAST_DATA@@";
+
+// the page with everything but its data inlined (the data token still in)
+std::string page_shell(const JsLibraries& libs) {
   std::string html = kTemplateHtml;
-  // the data last: its text may hold anything, the tokens are looked up before it is in
   replace_once(html, "@@MAST_CSS@@", kTemplateCss);
   replace_once(html, "@@MAST_THREE_JS@@", script_safe(libs.three));
   replace_once(html, "@@MAST_CHART_JS@@", script_safe(libs.chart));
   replace_once(html, "@@MAST_REPORT_JS@@", script_safe(kTemplateJs));
-  replace_once(html, "@@MAST_DATA@@", script_safe(page_data_json));
   return html;
+}
+
+// the data last: its text may hold anything, the other tokens are looked up before it is in
+std::string fill_shell(std::string shell, const std::string& page_data_json) {
+  replace_once(shell, kDataToken, script_safe(page_data_json));
+  return shell;
+}
+
+}  // namespace
+
+std::string report_html(const std::string& page_data_json, const JsLibraries& libs) {
+  return fill_shell(page_shell(libs), page_data_json);
 }
 
 std::string campaign_page_data(const std::string& dir_str) {
   const fs::path dir(dir_str);
-  json summary;
-  try {
-    summary = json::parse(read_text(dir / "mc_summary.json"));
-  } catch (const json::exception& e) {
-    throw std::runtime_error((dir / "mc_summary.json").string() + ": not valid JSON: " + e.what());
-  }
-  const RunsTable runs = read_runs_csv((dir / "runs.csv").string());
+  const json summary =
+      parse_json(read_text(dir / "mc_summary.json"), (dir / "mc_summary.json").string());
+  // only the columns the page shows (a large campaign's runs.csv is not held whole)
+  auto ends_with = [](const std::string& s, const std::string& end) {
+    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+  };
+  const RunsTable runs = read_runs_csv_columns((dir / "runs.csv").string(), [&](const std::string& n) {
+    return ends_with(n, ".min_surface_m") || ends_with(n, ".sep_vel_mps") || ends_with(n, ".tip_off_dps");
+  });
   auto column = [&](const std::string& name) {
     for (std::size_t i = 0; i < runs.header.size(); ++i)
       if (runs.header[i] == name) return static_cast<int>(i);
@@ -146,17 +156,17 @@ ReportStats write_report(const std::string& dir, const ReportOptions& opt) {
   if (kind == DirKind::kUnknown)
     throw std::runtime_error(dir + " is neither a run directory (summary.json, trajectory.csv) "
                              "nor a Monte Carlo directory (runs.csv, mc_summary.json)");
-  const JsLibraries libs = read_js_libraries(opt.js_dir);
+  const std::string shell = page_shell(read_js_libraries(opt.js_dir));
   std::string data;
   if (kind == DirKind::kRun) {
     // the page without data sets the budget of the data
-    const std::size_t fixed = report_html("", libs).size();
+    const std::size_t fixed = shell.size() - std::string(kDataToken).size();
     const std::size_t budget = opt.max_bytes > fixed ? opt.max_bytes - fixed : 0;
     data = run_page_data(dir, opt, &stats, budget);
   } else {
     data = campaign_page_data(dir);
   }
-  const std::string html = report_html(data, libs);
+  const std::string html = fill_shell(shell, data);
   stats.path = (fs::path(dir) / "report.html").string();
   stats.bytes = html.size();
   write_file_atomically(stats.path, html);

@@ -16,6 +16,7 @@
 #include "core/frames.hpp"
 #include "report/csv_reader.hpp"
 #include "report/hull.hpp"
+#include "report/io.hpp"
 #include "report/report.hpp"
 
 namespace mast::report {
@@ -26,22 +27,6 @@ using json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-json parse_json(const std::string& text, const std::string& what) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(what + ": not valid JSON: " + e.what());
-  }
-}
 
 Vec3 vec3(const json& j, const std::string& what) {
   if (!j.is_array() || j.size() != 3) throw std::runtime_error(what + ": expected [x, y, z]");

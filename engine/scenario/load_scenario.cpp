@@ -723,7 +723,9 @@ LoadResult load_scenario_file(const std::string& path) {
     result.errors.push_back({"", "cannot read scenario file " + path});
     return result;
   }
-  return load_scenario_text(text, std::filesystem::path(path).parent_path().string());
+  result = load_scenario_text(text, std::filesystem::path(path).parent_path().string());
+  result.text = std::move(text);
+  return result;
 }
 
 }  // namespace mast

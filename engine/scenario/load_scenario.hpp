@@ -15,6 +15,9 @@ namespace mast {
 struct LoadResult {
   std::shared_ptr<const Scenario> scenario;
   std::vector<Diagnostic> errors;
+  /// load_scenario_file: the file's bytes as read (for a digest of what was loaded); empty
+  /// otherwise.
+  std::string text;
   bool ok() const { return scenario != nullptr; }
 };
 

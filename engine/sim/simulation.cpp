@@ -244,7 +244,7 @@ void Simulation::prescribe_upper_stage(double t_s, const BodyStateEci& s) {
   host_.s1.quat_body_to_eci.normalize();
   if (t_s == t_s_) {
     // a jump: the upper stage (and what rides on it) is put there now
-    set_upper_stage_from_host(t_s_);
+    set_upper_stage_from_host(host_group_state(t_s_));
     host_.s0 = host_.s1;
     host_.theta_rad.setZero();
     check_state(t_s_);
@@ -279,54 +279,45 @@ BodyStateEci Simulation::host_state_at(double t_s) const {
   return s;
 }
 
-void Simulation::set_upper_stage_from_host(double t_s) {
+RigidState Simulation::host_group_state(double t_s) const {
   // the upper composite's group state from the upper stage's own CoG state (the group frame is
   // the upper stage's body frame), relative to the reference point (already at t_s)
   const BodyStateEci st = host_state_at(t_s);
-  Group& g = groups_[0];
+  const Group& g = groups_[0];
   const CartesianState ref = ref_.state();
   const Vec3 arm = st.quat_body_to_eci * (g.mass.cog_body_m - bodies_[0].own_mass.cog_body_m);
-  const Vec3 w_eci = st.quat_body_to_eci * st.rate_body_radps;
-  g.state.pos_m = (st.pos_eci_m - ref.pos_m) + arm;
-  g.state.vel_mps = (st.vel_eci_mps - ref.vel_mps) + w_eci.cross(arm);
-  g.state.quat_body_to_eci = st.quat_body_to_eci;
-  g.state.rate_body_radps = st.rate_body_radps;
-  if (g.ode_body) {
-    const Vec3& p = g.state.pos_m;
-    const Vec3& v = g.state.vel_mps;
-    const Quat& q = g.state.quat_body_to_eci;
-    const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
-    dBodySetPosition(g.ode_body, p.x(), p.y(), p.z());
-    dBodySetQuaternion(g.ode_body, dq);
-    dBodySetLinearVel(g.ode_body, v.x(), v.y(), v.z());
-    dBodySetAngularVel(g.ode_body, w_eci.x(), w_eci.y(), w_eci.z());
-  }
+  RigidState gs;
+  gs.pos_m = (st.pos_eci_m - ref.pos_m) + arm;
+  gs.vel_mps = (st.vel_eci_mps - ref.vel_mps) + (st.quat_body_to_eci * st.rate_body_radps).cross(arm);
+  gs.quat_body_to_eci = st.quat_body_to_eci;
+  gs.rate_body_radps = st.rate_body_radps;
+  return gs;
 }
 
-void Simulation::prepare_kinematic_stage(double t0_s, double t1_s) {
+void Simulation::set_upper_stage_from_host(const RigidState& gs) {
+  Group& g = groups_[0];
+  g.state = gs;
+  if (g.ode_body) OdeWorld::set_body_state(g.ode_body, gs);
+}
+
+void Simulation::prepare_kinematic_stage(double t0_s, double t1_s, const RigidState& gs1) {
   // over the ODE step the kinematic upper stage moves on the chord from its state at t0 to
   // the prescribed one at t1 (ODE moves a kinematic body with its velocities); the joints and
   // springs see that motion and cannot change it
   Group& g = groups_[0];
   if (!g.ode_body) return;
   const double h = t1_s - t0_s;
-  const BodyStateEci st = host_state_at(t1_s);
-  const CartesianState ref = ref_.state();
-  const Vec3 arm = st.quat_body_to_eci * (g.mass.cog_body_m - bodies_[0].own_mass.cog_body_m);
-  const Vec3 pos1 = (st.pos_eci_m - ref.pos_m) + arm;
-  const Vec3 v = (pos1 - g.state.pos_m) / h;
-  const Eigen::AngleAxisd aa(st.quat_body_to_eci * g.state.quat_body_to_eci.conjugate());
+  const Vec3 v = (gs1.pos_m - g.state.pos_m) / h;
+  const Eigen::AngleAxisd aa(gs1.quat_body_to_eci * g.state.quat_body_to_eci.conjugate());
   const Vec3 w = aa.angle() * aa.axis() / h;
   dBodySetLinearVel(g.ode_body, v.x(), v.y(), v.z());
   dBodySetAngularVel(g.ode_body, w.x(), w.y(), w.z());
 }
 
 void Simulation::update_stack_mass() {
-  stack_.members.assign(1, 0);
   std::vector<MassProperties> parts{bodies_[0].own_mass};
   for (int b = 1; b < body_count(); ++b) {
     if (!payloads_[b].early) continue;
-    stack_.members.push_back(b);
     parts.push_back(transform_mass_properties(
         bodies_[b].own_mass, attached_placement(*scenario_->payloads[b - 1].attachment)));
   }
@@ -337,10 +328,9 @@ void Simulation::update_stack_mass() {
 void Simulation::update_stack_state() {
   // the stack moves with the upper stage (its frame is the upper stage's)
   const Group& us = groups_[0];
-  const Vec3 arm = us.state.quat_body_to_eci * (stack_.mass.cog_body_m - us.mass.cog_body_m);
   stack_.state = us.state;
-  stack_.state.pos_m += arm;
-  stack_.state.vel_mps += (us.state.quat_body_to_eci * us.state.rate_body_radps).cross(arm);
+  stack_.state.pos_m = world_point(us, stack_.mass.cog_body_m);
+  stack_.state.vel_mps = world_point_velocity(us, stack_.mass.cog_body_m);
 }
 
 const RigidState& Simulation::control_state() const {
@@ -525,6 +515,8 @@ void Simulation::step_with_limit(double t_limit) {
   }
   host_loads_.assign(host_loads_.size(), ExternalLoads{});
   ref_.advance_to(t1);
+  // a prescribed upper stage: its state at t1 (the ODE step moves it there)
+  const RigidState host_t1 = host_driven_ ? host_group_state(t1) : RigidState{};
   const bool ode = ode_active();
   if (ode) {
     for (Group& g : groups_) {
@@ -541,7 +533,7 @@ void Simulation::step_with_limit(double t_limit) {
       dBodyAddTorque(g.ode_body, h.torque_body_nm.x(), h.torque_body_nm.y(), h.torque_body_nm.z());
       g.ode_torque_eci += h.torque_body_nm;
     }
-    if (host_driven_) prepare_kinematic_stage(t0, t1);
+    if (host_driven_) prepare_kinematic_stage(t0, t1, host_t1);
     world_->step(t1 - t0, scenario_->sim.step.separation_dt_s);
     correct_ode_spin(t1 - t0);
     ++ode_steps_;
@@ -553,7 +545,7 @@ void Simulation::step_with_limit(double t_limit) {
     substeps_ += propagate_free_body(g.state, g.inertial, ref_, t0, t1, loads, max_rot);
   }
   if (burn_ >= 0) burn_dv_achieved_ += thrust_eci_n_ * ((t1 - t0) / control_inertial().mass_kg);
-  if (host_driven_) set_upper_stage_from_host(t1);
+  if (host_driven_) set_upper_stage_from_host(host_t1);
   t_s_ = t1;
   ++steps_;
   check_state(t_s_);
@@ -575,14 +567,17 @@ void Simulation::apply_ode_forces(double t0, double t1) {
   // relative gravity at the start of the step (it is ~n^2 x: tiny over a short window)
   const bool brute = options_.brute_force;
   const Vec3 g_ref = gravity_accel(ref_pos, grav);
+  // g(r_ref + x) - g(r_ref), with g(r_ref) evaluated once for all bodies
+  auto relative_g = [&](const Vec3& x) {
+    return x.isZero(0.0) ? Vec3::Zero() : Vec3(gravity_accel(ref_pos + x, grav) - g_ref);
+  };
+  // brute force: the stack's bodies all fall with the stack's CoG, as the composite does
+  const Vec3 g_stack = brute ? relative_g(stack_.state.pos_m) : Vec3::Zero();
   for (Group& g : groups_) {
     if (!g.ode_body) continue;
-    // brute force: the stack's bodies all fall with the stack's CoG, as the composite does
     const int lead = g.members.front();
     const bool in_stack = brute && (lead == 0 || payloads_[lead].early);
-    const Vec3 at = in_stack ? stack_.state.pos_m : g.state.pos_m;
-    // g(r_ref + x) - g(r_ref), with g(r_ref) evaluated once for all bodies
-    const Vec3 g_rel = at.isZero(0.0) ? Vec3::Zero() : Vec3(gravity_accel(ref_pos + at, grav) - g_ref);
+    const Vec3 g_rel = in_stack ? g_stack : relative_g(g.state.pos_m);
     const Vec3 f = g.mass.mass_kg * g_rel +
                    (brute && lead == 0 ? Vec3::Zero() : g.drag_eci_n);
     dBodyAddForce(g.ode_body, f.x(), f.y(), f.z());
@@ -843,8 +838,8 @@ void Simulation::update_ode_body(Group& g) {
     if (pr.slider) world_->remove_joint(pr.slider);
   }
   world_->remove_body(g.ode_body);
-  g.ode_body = world_->add_body(g.state, g.inertial);
-  if (host_driven_ && &g == &groups_[0]) dBodySetKinematic(g.ode_body);
+  g.ode_body = nullptr;
+  ensure_in_ode(g);
   rebuild_joints();
 }
 
@@ -1146,33 +1141,28 @@ void Simulation::add_event(EventKind kind, int b, const std::string& detail) {
 // --- checks --------------------------------------------------------------------------------
 
 void Simulation::check_state(double t_s) const {
+  // runs every step: the message is built only when a check fails
+  auto fail = [t_s](const std::string& who, const auto&... parts) {
+    std::ostringstream what;
+    (what << ... << parts);
+    throw NumericalFailure(who, t_s, what.str());
+  };
   for (const Group& g : groups_) {
     if (g.members.empty()) continue;
     const RigidState& s = g.state;
-    // the common case first, without building a message (this runs every step)
-    if (s.pos_m.allFinite() && s.vel_mps.allFinite() && s.quat_body_to_eci.coeffs().allFinite() &&
-        s.rate_body_radps.allFinite() && s.pos_m.squaredNorm() <= kRunawayPos_m * kRunawayPos_m &&
-        s.vel_mps.squaredNorm() <= kRunawayVel_mps * kRunawayVel_mps &&
-        s.rate_body_radps.squaredNorm() <= kRunawayRate_radps * kRunawayRate_radps)
-      continue;
     const std::string& who = body_name(g.members.front());
-    std::ostringstream what;
     if (!s.pos_m.allFinite() || !s.vel_mps.allFinite() ||
-        !s.quat_body_to_eci.coeffs().allFinite() || !s.rate_body_radps.allFinite()) {
-      what << "non-finite state of " << who << " at t = " << t_s << " s";
-    } else if (s.pos_m.norm() > kRunawayPos_m) {
-      what << "runaway position of " << who << " at t = " << t_s << " s: " << s.pos_m.norm()
-           << " m from the reference point (limit " << kRunawayPos_m << " m)";
-    } else if (s.vel_mps.norm() > kRunawayVel_mps) {
-      what << "runaway velocity of " << who << " at t = " << t_s << " s: " << s.vel_mps.norm()
-           << " m/s relative to the reference point (limit " << kRunawayVel_mps << " m/s)";
-    } else if (s.rate_body_radps.norm() > kRunawayRate_radps) {
-      what << "runaway body rate of " << who << " at t = " << t_s << " s: "
-           << s.rate_body_radps.norm() << " rad/s (limit " << kRunawayRate_radps << " rad/s)";
-    } else {
-      continue;
-    }
-    throw NumericalFailure(who, t_s, what.str());
+        !s.quat_body_to_eci.coeffs().allFinite() || !s.rate_body_radps.allFinite())
+      fail(who, "non-finite state of ", who, " at t = ", t_s, " s");
+    if (s.pos_m.norm() > kRunawayPos_m)
+      fail(who, "runaway position of ", who, " at t = ", t_s, " s: ", s.pos_m.norm(),
+           " m from the reference point (limit ", kRunawayPos_m, " m)");
+    if (s.vel_mps.norm() > kRunawayVel_mps)
+      fail(who, "runaway velocity of ", who, " at t = ", t_s, " s: ", s.vel_mps.norm(),
+           " m/s relative to the reference point (limit ", kRunawayVel_mps, " m/s)");
+    if (s.rate_body_radps.norm() > kRunawayRate_radps)
+      fail(who, "runaway body rate of ", who, " at t = ", t_s, " s: ", s.rate_body_radps.norm(),
+           " rad/s (limit ", kRunawayRate_radps, " rad/s)");
   }
   const CartesianState ref = ref_.state();
   if (!ref.pos_m.allFinite() || !ref.vel_mps.allFinite() ||

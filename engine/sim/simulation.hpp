@@ -243,10 +243,9 @@ class Simulation {
   };
   // brute force: the upper stage and the payloads that would ride in its composite (a
   // payload is on its joint ahead of its window), as one rigid body for the loads the
-  // composite carries; members[0] = 0, mass in the upper stage's frame, state derived from
+  // composite carries; mass in the upper stage's frame, state derived from
   // the upper stage's ODE body at the step start
   struct Stack {
-    std::vector<int> members;
     MassProperties mass;
     InertialParams inertial;
     RigidState state;
@@ -356,8 +355,9 @@ class Simulation {
   bool host_driven_ = false;
   HostSegment host_;
   BodyStateEci host_state_at(double t_s) const;
-  void set_upper_stage_from_host(double t_s);
-  void prepare_kinematic_stage(double t0_s, double t1_s);
+  RigidState host_group_state(double t_s) const;
+  void set_upper_stage_from_host(const RigidState& group_state);
+  void prepare_kinematic_stage(double t0_s, double t1_s, const RigidState& group_state_t1);
   // host loads: per body as given, per group (torque in ECI about the CoG) for this step
   std::vector<ExternalLoads> host_loads_;
   std::vector<ExternalLoads> host_group_loads_;

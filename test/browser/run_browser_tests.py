@@ -120,10 +120,10 @@ def main():
         out = os.path.join(args.out, name)
         if kind == "run":
             cmd = [args.mast, "run", os.path.join(args.source, "scenarios", name + ".json"), "--out", out,
-                   "--report", "--quiet"]
+                   "--report", "--quiet", "--force"]
         else:
             cmd = [args.mast, "mc", os.path.join(args.source, "scenarios", "collision_case.json"), "--runs", "3",
-                   "--seed", "7", "--threads", "2", "--out", out, "--quiet"]
+                   "--seed", "7", "--threads", "2", "--out", out, "--quiet", "--force"]
         print("%s: %s" % (name, " ".join(cmd)))
         r = subprocess.run(cmd, capture_output=True, text=True)
         check(r.returncode == 0, "%s: %s exits 0 (got %d: %s)" % (name, cmd[1], r.returncode, r.stderr.strip()[-300:]))

@@ -36,6 +36,25 @@ static int c_test_failures = 0;
     }                                                                      \
   } while (0)
 
+/* the whole text of a file (malloc'd, NUL-terminated), or NULL */
+static inline char* c_test_read_file(const char* path) {
+  FILE* f = fopen(path, "rb");
+  long n;
+  char* buf;
+  if (f == NULL) return NULL;
+  fseek(f, 0, SEEK_END);
+  n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  buf = (char*)malloc((size_t)n + 1);
+  if (buf != NULL && fread(buf, 1, (size_t)n, f) != (size_t)n) {
+    free(buf);
+    buf = NULL;
+  }
+  if (buf != NULL) buf[n] = '\0';
+  fclose(f);
+  return buf;
+}
+
 #define DEMO_SCENARIO MAST_SOURCE_DIR "/scenarios/separation_demo.json"
 #define COLLISION_SCENARIO MAST_SOURCE_DIR "/scenarios/collision_case.json"
 

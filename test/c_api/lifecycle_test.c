@@ -6,26 +6,6 @@
 
 #define MAX_BODIES 16
 
-/* the whole text of a file (malloc'd, NUL-terminated), or NULL */
-static char* read_text_file(const char* path) {
-  FILE* f = fopen(path, "rb");
-  long n;
-  char* buf;
-  if (f == NULL) return NULL;
-  fseek(f, 0, SEEK_END);
-  n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  buf = (char*)malloc((size_t)n + 1);
-  if (buf != NULL && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-    free(buf);
-    buf = NULL;
-  }
-  if (buf != NULL) buf[n] = '\0';
-  fclose(f);
-  return buf;
-}
-
-
 static void final_states(mast_sim* sim, struct mast_body_state* out, int32_t* count) {
   int32_t i, finished = 0;
   CHECK_STATUS(mast_advance_to(sim, 1e9), MAST_OK);
@@ -56,7 +36,7 @@ int main(void) {
   REQUIRE(a != NULL);
   CHECK(err[0] == '\0');
   CHECK(mast_errmsg(a)[0] == '\0');
-  text = read_text_file(DEMO_SCENARIO);
+  text = c_test_read_file(DEMO_SCENARIO);
   REQUIRE(text != NULL);
   CHECK_STATUS(mast_create_from_json(text, &b, err, sizeof err), MAST_OK);
   REQUIRE(b != NULL);

@@ -12,24 +12,6 @@
 #define MAX_FIELDS 256
 #define MAX_LINE 16384
 
-static char* read_file(const char* path) {
-  FILE* f = fopen(path, "rb");
-  long n;
-  char* buf;
-  if (f == NULL) return NULL;
-  fseek(f, 0, SEEK_END);
-  n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  buf = (char*)malloc((size_t)n + 1);
-  if (buf != NULL && fread(buf, 1, (size_t)n, f) != (size_t)n) {
-    free(buf);
-    buf = NULL;
-  }
-  if (buf != NULL) buf[n] = '\0';
-  fclose(f);
-  return buf;
-}
-
 static int file_exists(const char* path) {
   FILE* f = fopen(path, "rb");
   if (f == NULL) return 0;
@@ -153,12 +135,12 @@ int main(void) {
            MC_SCENARIO, RUNS, SEED);
   rc = system(cmd);
   CHECK(rc == 0);
-  abi_csv = read_file("mc_test_out_abi/runs.csv");
-  cli_csv = read_file("mc_test_out_cli/runs.csv");
+  abi_csv = c_test_read_file("mc_test_out_abi/runs.csv");
+  cli_csv = c_test_read_file("mc_test_out_cli/runs.csv");
   REQUIRE(abi_csv != NULL && cli_csv != NULL);
   CHECK(strcmp(abi_csv, cli_csv) == 0);
-  abi_json = read_file("mc_test_out_abi/campaign.json");
-  cli_json = read_file("mc_test_out_cli/campaign.json");
+  abi_json = c_test_read_file("mc_test_out_abi/campaign.json");
+  cli_json = c_test_read_file("mc_test_out_cli/campaign.json");
   REQUIRE(abi_json != NULL && cli_json != NULL);
   CHECK(strcmp(abi_json, cli_json) == 0);
   CHECK(file_exists("mc_test_out_abi/mc_summary.json"));
@@ -172,7 +154,7 @@ int main(void) {
   CHECK_STATUS(mast_mc_run_file(MC_SCENARIO, &o, &res, err, sizeof err), MAST_CANCELLED);
   CHECK(strstr(err, "cancelled") != NULL);
   CHECK(res.runs_done == 2 && log.calls == 2);
-  part_csv = read_file("mc_test_out_cancel/runs.csv");
+  part_csv = c_test_read_file("mc_test_out_cancel/runs.csv");
   REQUIRE(part_csv != NULL);
   {
     /* the first three lines of the full table, and nothing more */
@@ -198,7 +180,7 @@ int main(void) {
   o.resume = 1;
   CHECK_STATUS(mast_mc_run_file(MC_SCENARIO, &o, &res, err, sizeof err), MAST_OK);
   CHECK(res.runs_done == RUNS);
-  part_csv = read_file("mc_test_out_cancel/runs.csv");
+  part_csv = c_test_read_file("mc_test_out_cancel/runs.csv");
   REQUIRE(part_csv != NULL);
   CHECK(strcmp(part_csv, abi_csv) == 0);
   CHECK(file_exists("mc_test_out_cancel/mc_summary.json"));
@@ -268,7 +250,7 @@ int main(void) {
              MAST_CLI, K);
     CHECK(system(cmd) == 0);
     {
-      char* summary = read_file("mc_test_out_replay/summary.json");
+      char* summary = c_test_read_file("mc_test_out_replay/summary.json");
       int32_t nb = 0, bi, c;
       REQUIRE(summary != NULL);
       CHECK_STATUS(mast_body_count(sim, &nb), MAST_OK);

@@ -83,10 +83,7 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-int run_cli(const std::string& args) {
-  const int st = std::system((std::string("'") + MAST_CLI_PATH + "' " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+int run_cli(const std::string& args) { return mast::test::mast_exit_status(args); }
 
 }  // namespace
 

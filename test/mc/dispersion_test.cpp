@@ -11,17 +11,17 @@
 
 #include "mc/mc_scenarios.hpp"
 #include "scenario/load_scenario.hpp"
+#include "scenario/loader_checks.hpp"
 #include "sim/simulation.hpp"
 
 using namespace mast;
 
 namespace {
 
+using test::load_text_ok;
+
 std::shared_ptr<const Scenario> load_ok(const std::string& dispersions) {
-  const LoadResult r = load_scenario_text(test::small_campaign_scenario_json(dispersions));
-  for (const Diagnostic& d : r.errors) MESSAGE(format_diagnostic(d));
-  REQUIRE(r.ok());
-  return r.scenario;
+  return load_text_ok(test::small_campaign_scenario_json(dispersions));
 }
 
 std::vector<Diagnostic> load_errors(const std::string& dispersions) {
@@ -335,13 +335,6 @@ std::string with_aocs_and_free_payload(const std::string& dispersions, const std
                      "rate_body_dps": [1, -2, 0.5]}})"));
   if (!dispersions.empty()) j["dispersions"] = nlohmann::json::parse(dispersions);
   return j.dump();
-}
-
-std::shared_ptr<const Scenario> load_text_ok(const std::string& text) {
-  const LoadResult r = load_scenario_text(text);
-  for (const Diagnostic& d : r.errors) MESSAGE(format_diagnostic(d));
-  REQUIRE(r.ok());
-  return r.scenario;
 }
 
 constexpr const char* kDetumbleAocs = R"({

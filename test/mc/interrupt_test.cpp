@@ -28,11 +28,7 @@ constexpr const char* kDispersions = R"([
   {"target": "*", "parameter": "t_sep_s", "sigma": 0.5, "truncate_sigma": 3},
   {"target": "sat_a", "parameter": "f_max_n", "sigma": 0.05, "relative": true}])";
 
-int run_cli(const std::string& args) {
-  const int st =
-      std::system(("'" + std::string(MAST_CLI_PATH) + "' " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+int run_cli(const std::string& args) { return mast::test::mast_exit_status(args); }
 
 std::size_t line_count(const std::string& text) {
   std::size_t n = 0;

@@ -12,7 +12,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "output/geometry_json.hpp"
 #include "output/run_outputs.hpp"
 #include "report/csv_reader.hpp"
 #include "scenario/load_scenario.hpp"
@@ -28,20 +27,14 @@ using json = nlohmann::json;
 void run_to(const std::string& scenario_file, const fs::path& dir) {
   LoadResult r = load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/" + scenario_file);
   REQUIRE(r.ok());
-  TrajectoryCsvWriter traj((dir / "trajectory.csv").string());
-  PairsCsvWriter pairs((dir / "pairs.csv").string());
+  RunStreams streams(dir.string());
   Simulation sim(r.scenario);
-  sim.set_sampler([&](const Simulation& s) {
-    traj.sample(s);
-    pairs.sample(s);
-  });
+  streams.attach(sim);
   sim.run_to_end();
-  traj.close();
-  pairs.close();
+  streams.close();
   RunInfo info;
   if (sim.stopped_by_collision()) info.status = RunStatus::kCollision;
-  write_file_atomically((dir / "summary.json").string(), summary_json(sim, info));
-  write_file_atomically((dir / "geometry.json").string(), geometry_json(sim));
+  write_run_files(dir.string(), sim, info);
 }
 
 // stand-ins for three.min.js and chart.min.js (with a closing script tag to be escaped)

@@ -22,6 +22,13 @@ inline std::string all_errors(const LoadResult& r) {
   return s.empty() ? "  (no errors)\n" : s;
 }
 
+/// Loads scenario text that must load (its errors are printed when it does not).
+inline std::shared_ptr<const Scenario> load_text_ok(const std::string& text) {
+  const LoadResult r = load_scenario_text(text);
+  REQUIRE_MESSAGE(r.ok(), all_errors(r));
+  return r.scenario;
+}
+
 /// True when an error at exactly this path contains the fragment.
 inline bool has_error(const LoadResult& r, const std::string& path, const std::string& fragment) {
   for (const auto& d : r.errors)

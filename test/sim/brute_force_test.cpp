@@ -9,6 +9,7 @@
 #include "mc/dispersion.hpp"
 #include "mc/mc_scenarios.hpp"
 #include "scenario/load_scenario.hpp"
+#include "scenario/loader_checks.hpp"
 #include "sim/simulation.hpp"
 
 using namespace mast;
@@ -16,10 +17,7 @@ using namespace mast;
 namespace {
 
 std::shared_ptr<const Scenario> small_scenario(const std::string& dispersions = "") {
-  const LoadResult r = load_scenario_text(test::small_campaign_scenario_json(dispersions));
-  for (const Diagnostic& d : r.errors) MESSAGE(format_diagnostic(d));
-  REQUIRE(r.ok());
-  return r.scenario;
+  return test::load_text_ok(test::small_campaign_scenario_json(dispersions));
 }
 
 // the small scenario with an AOCS: detumble from 2 s, LVLH hold from 30 s, a 0.5 m/s delta-v

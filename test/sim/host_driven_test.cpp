@@ -9,6 +9,7 @@
 
 #include "mc/mc_scenarios.hpp"
 #include "scenario/load_scenario.hpp"
+#include "scenario/loader_checks.hpp"
 #include "sim/actuators.hpp"
 #include "sim/simulation.hpp"
 
@@ -17,10 +18,7 @@ using namespace mast;
 namespace {
 
 std::shared_ptr<const Scenario> small_scenario(double t_end_s) {
-  const LoadResult r = load_scenario_text(test::small_campaign_scenario_json("", t_end_s));
-  for (const Diagnostic& d : r.errors) MESSAGE(format_diagnostic(d));
-  REQUIRE(r.ok());
-  return r.scenario;
+  return test::load_text_ok(test::small_campaign_scenario_json("", t_end_s));
 }
 
 double angle_between(const Quat& a, const Quat& b) { return a.angularDistance(b); }

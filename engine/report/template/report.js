@@ -414,6 +414,11 @@
 
   function fitAll() {
     poses(R.t);
+    fitToPoses();
+  }
+
+  // the camera distance that shows every body at the poses last computed
+  function fitToPoses() {
     var box = new THREE.Box3();
     R.objects.forEach(function (o) {
       var r = Math.max(0.2, o.body.collision_radius_m || 0.2);
@@ -449,7 +454,7 @@
     });
     markerPos.needsUpdate = true;
     if (R.follow >= 0) R.target = R.objects[R.follow].pos.clone();
-    if ($('auto-fit').checked) fitAll();
+    if ($('auto-fit').checked) fitToPoses();
     updateTrails();
     R.axes.scale.setScalar(R.stageRadius * 1.5);
     R.axes.quaternion.set(0, 0, 0, 1);
