@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -19,6 +20,7 @@
 #include "core/errors.hpp"
 #include "out_dir.hpp"
 #include "mc/campaign.hpp"
+#include "mc/requirement_stats.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
@@ -31,7 +33,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kMcHelp =
     "usage: mast mc SCENARIO --runs N [--seed S] [--threads T] [--out DIR] [--runs-range A:B]\n"
-    "               [--resume | --force] [--quiet]\n"
+    "               [--resume | --force] [--fail-on-requirement] [--quiet]\n"
     "\n"
     "Runs a Monte Carlo campaign of the scenario's dispersions (its \"dispersions\" section;\n"
     "docs/monte_carlo.md): runs 0..N-1, or only A..B-1 with --runs-range (a shard). The draws of\n"
@@ -39,14 +41,17 @@ constexpr const char* kMcHelp =
     "Writes, in DIR (default out/<scenario file name>_mc):\n"
     "  campaign.json    scenario path and digest, seed, run range (for replay, resume, merge)\n"
     "  runs.csv         one row per run, in run order, appended as runs finish\n"
-    "  mc_summary.json  collision probabilities (95% Clopper-Pearson), clearance, separation\n"
-    "                   velocity and tip-off statistics, worst runs with their replay command\n"
+    "  mc_summary.json  collision probabilities (95% Clopper-Pearson), close fly-bys, clearance,\n"
+    "                   separation velocity and tip-off statistics, worst runs with their replay\n"
+    "                   command, the requirements per run (pass/fail, p_fail, margins, worst\n"
+    "                   runs) with a verdict line, the sensitivity of the margins\n"
     "\n"
     "  --seed S        campaign seed (default 1)\n"
     "  --threads T     worker threads (default: the number of cores)\n"
     "  --resume        continue an interrupted campaign in DIR (same scenario, seed, range)\n"
     "  --force         replace the outputs of a previous campaign in DIR (without --force or\n"
     "                  --resume, a DIR that holds them is refused)\n"
+    "  --fail-on-requirement  exit 4 when any run failed a requirement of /requirements\n"
     "  --quiet         no progress (progress is shown only when stderr is a terminal)\n"
     "\n"
     "SIGINT (Ctrl-C) or SIGTERM: the runs in progress finish, runs.csv keeps every row in run\n"
@@ -54,7 +59,8 @@ constexpr const char* kMcHelp =
     "--resume completes the campaign to the same results. A second signal stops at once.\n"
     "\n"
     "exit status: 0 done (runs that collide or fail are recorded, the campaign goes on),\n"
-    "2 invalid input, DIR refused or an I/O error, 64 usage error, 130 interrupted\n";
+    "2 invalid input, DIR refused or an I/O error, 4 a run failed a requirement with\n"
+    "--fail-on-requirement, 64 usage error, 130 interrupted\n";
 
 constexpr const char* kReplayHelp =
     "usage: mast replay DIR --run K [--out DIR2] [--force] [--quiet]\n"
@@ -144,6 +150,23 @@ void install_stop_handlers() {
 
 constexpr int kInterrupted = 130;
 
+// prints the campaign's requirement verdict (mc_summary.json); kRequirementFailed when a run
+// failed one and fail_on_requirement
+int requirements_verdict(const std::string& out_dir, bool quiet, bool fail_on_requirement) {
+  nlohmann::json s;
+  try {
+    std::ifstream in(fs::path(out_dir) / "mc_summary.json", std::ios::binary);
+    s = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mast mc: cannot read %s/mc_summary.json: %s\n", out_dir.c_str(), e.what());
+    return kInvalidInput;
+  }
+  if (!s.contains("requirements")) return kOk;
+  const nlohmann::json& r = s["requirements"];
+  if (!quiet) std::printf("requirements: %s\n", r.value("verdict", "").c_str());
+  return fail_on_requirement && !requirements_all_met(r) ? kRequirementFailed : kOk;
+}
+
 }  // namespace
 
 int cmd_mc(const std::vector<std::string>& args) {
@@ -156,7 +179,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   std::optional<std::pair<long long, long long>> range;
   std::uint64_t seed = 1;
   long long threads = std::max(1u, std::thread::hardware_concurrency());
-  bool resume = false, quiet = false, force = false;
+  bool resume = false, quiet = false, force = false, fail_on_requirement = false;
   auto usage = [&](const std::string& why) {
     std::fprintf(stderr, "mast mc: %s\n\n%s", why.c_str(), kMcHelp);
     return kUsage;
@@ -187,6 +210,8 @@ int cmd_mc(const std::vector<std::string>& args) {
       resume = true;
     } else if (a == "--force") {
       force = true;
+    } else if (a == "--fail-on-requirement") {
+      fail_on_requirement = true;
     } else if (a == "--quiet" || a == "-q") {
       quiet = true;
     } else if (!a.starts_with("-") && scenario.empty()) {
@@ -259,7 +284,7 @@ int cmd_mc(const std::vector<std::string>& args) {
                  out_dir.c_str());
     return kInterrupted;
   }
-  return kOk;
+  return requirements_verdict(out_dir, quiet, fail_on_requirement);
 }
 
 int cmd_replay(const std::vector<std::string>& args) {

@@ -12,6 +12,7 @@
 #include "out_dir.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
+#include "sim/requirements.hpp"
 #include "sim/simulation.hpp"
 
 namespace mast::cli {
@@ -20,7 +21,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: mast run SCENARIO [--out DIR] [--force] [--t-end S] [--fail-on-collision]\n"
-    "                [--brute-force] [--report] [--quiet]\n"
+    "                [--fail-on-requirement] [--brute-force] [--report] [--quiet]\n"
     "\n"
     "Runs a scenario to its end time and writes, in DIR (default out/<scenario file name>):\n"
     "  summary.json    status, times, steps, final ECI state and elements per body, events\n"
@@ -40,6 +41,7 @@ constexpr const char* kHelp =
     "  --force               replace the outputs of a previous run in DIR\n"
     "  --t-end S             stop at S seconds instead of the scenario's end time\n"
     "  --fail-on-collision   exit 1 when any pair collided (geometry or collision spheres)\n"
+    "  --fail-on-requirement exit 4 when a requirement of /requirements failed (summary.json)\n"
     "  --brute-force         the benchmark baseline: a fixed 1 ms step throughout, every\n"
     "                        payload an ODE body on its fixed joint from t = 0, every pair\n"
     "                        checked every step (same models; slow: docs/performance.md)\n"
@@ -50,13 +52,15 @@ constexpr const char* kHelp =
     "\n"
     "exit status: 0 completed or stopped by a collision, 1 a collision with\n"
     "--fail-on-collision, 2 invalid input (or DIR refused), 3 numerical failure (outputs up to\n"
-    "the failure are kept), 64 usage error\n";
+    "the failure are kept), 4 a requirement failed with --fail-on-requirement (a collision with\n"
+    "--fail-on-collision comes first), 64 usage error\n";
 
 struct RunArgs {
   std::string scenario;
   std::string out_dir;
   bool quiet = false;
   bool fail_on_collision = false;
+  bool fail_on_requirement = false;
   bool brute_force = false;
   bool report = false;
   bool force = false;
@@ -73,6 +77,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       r.quiet = true;
     } else if (a == "--fail-on-collision") {
       r.fail_on_collision = true;
+    } else if (a == "--fail-on-requirement") {
+      r.fail_on_requirement = true;
     } else if (a == "--brute-force") {
       r.brute_force = true;
     } else if (a == "--report") {
@@ -165,8 +171,20 @@ int cmd_run(const std::vector<std::string>& args) {
       std::printf("  %zu events, %d pairs with collision flags; outputs in %s\n",
                   sim->events().size(), collided, ra->out_dir.c_str());
     }
+    // the requirements' verdict (summary.json has the details)
+    int requirements_failed = 0;
+    const std::vector<RequirementResult> reqs = evaluate_requirements(*sim);
+    for (const RequirementResult& q : reqs) {
+      requirements_failed += q.pass ? 0 : 1;
+      if (!q.pass && !ra->quiet)
+        std::printf("  REQUIREMENT FAILED: %s: worst %g (%s), limit %g, margin %g\n",
+                    q.name.c_str(), q.value, q.where.c_str(), q.limit, q.margin);
+    }
+    if (!reqs.empty() && requirements_failed == 0 && !ra->quiet)
+      std::printf("  requirements: all %zu met\n", reqs.size());
     if (ra->report && write_report_for(ra->out_dir, ra->quiet) != kOk) return kInvalidInput;
     if (ra->fail_on_collision && collided > 0) return kCollision;
+    if (ra->fail_on_requirement && requirements_failed > 0) return kRequirementFailed;
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "mast run: %s\n", e.what());
     return kInvalidInput;

@@ -10,7 +10,15 @@
 namespace mast::cli {
 
 /// Exit statuses shared by every command.
-enum Exit : int { kOk = 0, kCollision = 1, kInvalidInput = 2, kNumericalFailure = 3, kUsage = 64 };
+enum Exit : int {
+  kOk = 0,
+  kCollision = 1,
+  kInvalidInput = 2,
+  kNumericalFailure = 3,
+  /// a requirement failed (mast run / mast mc --fail-on-requirement)
+  kRequirementFailed = 4,
+  kUsage = 64
+};
 
 int cmd_check(const std::vector<std::string>& args);
 int cmd_run(const std::vector<std::string>& args);

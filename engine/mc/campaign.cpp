@@ -18,8 +18,11 @@
 
 #include <cerrno>
 
+#include "mc/requirement_stats.hpp"
+#include "mc/sensitivity.hpp"
 #include "mc/statistics.hpp"
 #include "output/run_outputs.hpp"
+#include "scenario/load_scenario.hpp"
 
 namespace mast {
 
@@ -80,15 +83,12 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// the columns campaign_summary_json reads (besides run, seed, status): the summary of a large
-// campaign reads only these (its memory is then ~8 bytes per pair and run, not the whole text)
+// the columns campaign_summary_json reads (besides run, seed, status): all but the message,
+// the end time and the pairs' times and flags (a large campaign's summary does not hold the
+// whole text; the drawn values stay for the sensitivity)
 bool summary_column(const std::string& name) {
-  static const char* const kFixed[] = {"inertia_rejections", "other_rejections", "any_geometry",
-                                       "any_constant_spheres", "any_growing_spheres", "any_flyby"};
-  for (const char* f : kFixed)
-    if (name == f) return true;
-  return ends_with(name, ".min_surface_m") || ends_with(name, ".sep_vel_mps") ||
-         ends_with(name, ".tip_off_dps");
+  return name != "message" && name != "t_end_s" && !ends_with(name, ".t_min_surface_s") &&
+         !ends_with(name, ".flags");
 }
 
 // a worker process's stop request: SIGINT (from the terminal, or forwarded by the parent)
@@ -366,12 +366,12 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
 
   const RunsTable t = read_runs_csv_columns(runs_path.string(), summary_column);
   write_file_atomically((dir / "mc_summary.json").string(),
-                        campaign_summary_json(t, info, dir.string()));
+                        campaign_summary_json(t, info, dir.string(), &scenario->requirements));
   return prog;
 }
 
 std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
-                                  const std::string& dir) {
+                                  const std::string& dir, const RequirementsSpec* req) {
   auto col = [&](const std::string& name) -> long {
     for (size_t i = 0; i < t.header.size(); ++i)
       if (t.header[i] == name) return static_cast<long>(i);
@@ -411,7 +411,6 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
       {"geometry", {"any_geometry"}},
       {"constant_spheres", {"any_constant_spheres"}},
       {"growing_spheres", {"any_growing_spheres"}},
-      {"flyby", {"any_flyby"}},
       {"any_collision", {"any_geometry", "any_constant_spheres", "any_growing_spheres"}}};
   for (const auto& [kind, cols] : kinds) {
     std::int64_t k = 0;
@@ -432,6 +431,8 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
                   {"ci95_hi", iv.hi}};
   }
   j["collision_probability"] = prob;
+  // a close fly-by is a close approach, not a collision
+  j["close_approaches"] = close_approaches_json(t, evaluated);
   j["claim"] = {{"p_max", kClaimP},
                 {"confidence", kConfidence},
                 {"runs_needed_with_zero_collisions", runs_needed_zero_events(kClaimP, kConfidence)},
@@ -507,6 +508,10 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
                      {"replay", "mast replay " + dir + " --run " + r[0]}});
   }
   j["worst_runs"] = worst;
+  // the requirements over the runs (mc/requirement_stats.hpp)
+  // and which dispersions drive them (mc/sensitivity.hpp)
+  if (req) j["requirements"] = requirements_summary(t, *req, dir);
+  if (req) j["sensitivity"] = sensitivity_summary(t);
   return j.dump(2) + "\n";
 }
 
@@ -549,8 +554,12 @@ std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::st
   write_file_atomically((dir / "campaign.json").string(), campaign_json(merged));
   write_file_atomically((dir / "runs.csv").string(), text);
   const RunsTable t = read_runs_csv_columns((dir / "runs.csv").string(), summary_column);
+  // the requirements come from the scenario, when it is there unchanged
+  const LoadResult sc = load_scenario_file(merged.scenario_path);
+  const bool same = sc.ok() && text_digest(sc.text) == merged.scenario_digest;
   write_file_atomically((dir / "mc_summary.json").string(),
-                        campaign_summary_json(t, merged, out_dir));
+                        campaign_summary_json(t, merged, out_dir,
+                                              same ? &sc.scenario->requirements : nullptr));
   return static_cast<std::int64_t>(lines.size());
 }
 

@@ -83,9 +83,10 @@ CampaignInfo read_campaign_info(const std::string& dir);
 /// a 95% Clopper-Pearson interval (over the runs that did not fail numerically); the runs
 /// needed to claim p <= 0.27% at 95% with zero collisions; per-pair clearance statistics;
 /// separation velocity and tip-off statistics per payload; the worst runs by clearance with
-/// their replay command (dir names the campaign directory in it).
+/// their replay command (dir names the campaign directory in it); the close fly-bys apart
+/// from the collisions; with req, the requirements (mc/requirement_stats.hpp).
 std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
-                                  const std::string& dir);
+                                  const std::string& dir, const RequirementsSpec* req = nullptr);
 
 /// Merges shard directories (same scenario digest, seed and header; disjoint runs) into
 /// out_dir: campaign.json, runs.csv (in run order), mc_summary.json. Returns the rows merged.

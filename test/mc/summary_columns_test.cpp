@@ -43,7 +43,8 @@ TEST_CASE("campaign summary: from the summary's columns alone, equal to the whol
   const std::string expected = campaign_summary_json(full, info, "d");
   CHECK(campaign_summary_json(part, info, "d") == expected);
   // what run_campaign wrote is the same summary
-  CHECK(test::read_text(dir / "c" / "mc_summary.json") == campaign_summary_json(full, info, (dir / "c").string()));
+  CHECK(test::read_text(dir / "c" / "mc_summary.json") ==
+        campaign_summary_json(full, info, (dir / "c").string(), &r.scenario->requirements));
   // a truncated last line is dropped, as by read_runs_csv
   const std::string text = test::read_text(runs);
   test::write_text(dir / "cut.csv", text.substr(0, text.size() - 7));

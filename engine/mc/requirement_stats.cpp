@@ -1,0 +1,284 @@
+#include "mc/requirement_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "mc/statistics.hpp"
+
+namespace mast {
+
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kConfidence = 0.95;
+constexpr size_t kWorstRuns = 10;
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string num(double v, int digits = 4) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+ojson margin_stats(std::vector<double> m) {
+  ojson j;
+  j["n"] = m.size();
+  if (m.empty()) return j;
+  std::sort(m.begin(), m.end());
+  j["min"] = m.front();
+  j["p1"] = quantile_sorted(m, 0.01);
+  j["p50"] = quantile_sorted(m, 0.50);
+  return j;
+}
+
+// pass / fail counts of one requirement (or of one of its targets) over the evaluated runs
+struct Tally {
+  std::int64_t runs = 0, fail = 0;
+  std::vector<double> margins, values;
+  double worst_margin = std::numeric_limits<double>::infinity();
+  std::string worst_run;
+};
+
+void add_probability(ojson& j, const Tally& t) {
+  const Interval iv = clopper_pearson(t.fail, t.runs, kConfidence);
+  j["runs"] = t.runs;
+  j["pass"] = t.runs - t.fail;
+  j["fail"] = t.fail;
+  j["p_fail"] = t.runs > 0 ? double(t.fail) / double(t.runs) : 0.0;
+  j["ci95_lo"] = iv.lo;
+  j["ci95_hi"] = iv.hi;
+}
+
+struct RunVerdict {
+  size_t row = 0;
+  double value = 0.0, margin = 0.0;
+  std::string where;
+};
+
+}  // namespace
+
+double field_value(const std::string& f) {
+  if (f.empty()) return std::numeric_limits<double>::quiet_NaN();
+  char* end = nullptr;
+  const double x = std::strtod(f.c_str(), &end);
+  return end == f.c_str() + f.size() ? x : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<RequirementMetric> requirement_metrics(const RunsTable& t) {
+  struct Kind {
+    const char* requirement;
+    const char* unit;
+    const char* suffix;
+    bool lower_is_worse;
+  };
+  static const Kind kinds[] = {{"min_clearance_m", "m", ".min_surface_m", true},
+                               {"min_separation_velocity_mps", "m/s", ".sep_vel_mps", true},
+                               {"max_tip_off_rate_dps", "deg/s", ".tip_off_dps", false}};
+  std::vector<RequirementMetric> out;
+  for (const Kind& k : kinds) {
+    RequirementMetric m;
+    m.requirement = k.requirement;
+    m.unit = k.unit;
+    m.lower_is_worse = k.lower_is_worse;
+    const std::string suffix = k.suffix;
+    for (size_t c = 0; c < t.header.size(); ++c)
+      if (ends_with(t.header[c], suffix)) {
+        m.targets.push_back(t.header[c].substr(0, t.header[c].size() - suffix.size()));
+        m.columns.push_back(c);
+      }
+    if (!m.columns.empty()) out.push_back(std::move(m));
+  }
+  return out;
+}
+
+double worst_value(const RequirementMetric& m, const std::vector<std::string>& row, int* target) {
+  double worst = std::numeric_limits<double>::quiet_NaN();
+  int which = -1;
+  for (size_t i = 0; i < m.columns.size(); ++i) {
+    const double x = field_value(row[m.columns[i]]);
+    if (!std::isfinite(x)) continue;
+    // the first target wins a tie, as in evaluate_requirements
+    if (which < 0 || (m.lower_is_worse ? x < worst : x > worst)) {
+      worst = x;
+      which = static_cast<int>(i);
+    }
+  }
+  if (target) *target = which;
+  return worst;
+}
+
+ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, const std::string& dir) {
+  const std::vector<RequirementMetric> metrics = requirement_metrics(t);
+  std::vector<std::pair<std::string, double>> given;
+  if (req.min_clearance_m) given.emplace_back("min_clearance_m", *req.min_clearance_m);
+  if (req.min_separation_velocity_mps)
+    given.emplace_back("min_separation_velocity_mps", *req.min_separation_velocity_mps);
+  if (req.max_tip_off_rate_dps) given.emplace_back("max_tip_off_rate_dps", *req.max_tip_off_rate_dps);
+
+  std::vector<size_t> evaluated;
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (t.rows[r].size() > 2 && t.rows[r][2] != "numerical_failure") evaluated.push_back(r);
+  std::vector<bool> run_fails(t.rows.size(), false);
+
+  ojson items = ojson::array();
+  std::vector<std::string> failed_lines;
+  for (const auto& [name, limit] : given) {
+    const RequirementMetric* m = nullptr;
+    for (const RequirementMetric& x : metrics)
+      if (x.requirement == name) m = &x;
+    ojson item;
+    item["requirement"] = name;
+    item["limit"] = limit;
+    item["unit"] = m ? m->unit : (name == "min_clearance_m" ? "m" : name == "max_tip_off_rate_dps" ? "deg/s" : "m/s");
+    Tally all;
+    std::vector<Tally> per(m ? m->targets.size() : 0);
+    std::vector<RunVerdict> verdicts;
+    for (size_t r : evaluated) {
+      const auto& row = t.rows[r];
+      ++all.runs;
+      if (m == nullptr) continue;  // nothing measured: passes, as in a single run
+      auto margin_of = [&](double v) { return m->lower_is_worse ? v - limit : limit - v; };
+      for (size_t i = 0; i < m->columns.size(); ++i) {
+        const double x = field_value(row[m->columns[i]]);
+        if (!std::isfinite(x)) continue;
+        Tally& pt = per[i];
+        const double mg = margin_of(x);
+        ++pt.runs;
+        pt.fail += mg < 0.0;
+        pt.margins.push_back(mg);
+        if (mg < pt.worst_margin) {
+          pt.worst_margin = mg;
+          pt.worst_run = row[0];
+        }
+      }
+      int which = -1;
+      const double v = worst_value(*m, row, &which);
+      if (which < 0) continue;
+      const double mg = margin_of(v);
+      all.fail += mg < 0.0;
+      if (mg < 0.0) run_fails[r] = true;
+      all.margins.push_back(mg);
+      all.values.push_back(v);
+      verdicts.push_back({r, v, mg, m->targets[static_cast<size_t>(which)]});
+    }
+    add_probability(item, all);
+    item["margin"] = margin_stats(all.margins);
+    ojson values = margin_stats(all.values);
+    if (!all.values.empty()) {
+      values["max"] = *std::max_element(all.values.begin(), all.values.end());
+      if (!m->lower_is_worse) {
+        // the worst tip-off is the largest: its high percentiles
+        std::vector<double> s = all.values;
+        std::sort(s.begin(), s.end());
+        values["p99"] = quantile_sorted(s, 0.99);
+      }
+    }
+    item["value"] = values;
+    std::stable_sort(verdicts.begin(), verdicts.end(),
+                     [](const RunVerdict& a, const RunVerdict& b) { return a.margin < b.margin; });
+    ojson worst = ojson::array();
+    for (size_t i = 0; i < verdicts.size() && i < kWorstRuns; ++i) {
+      const auto& row = t.rows[verdicts[i].row];
+      worst.push_back({{"run", std::stoll(row[0])},
+                       {"value", verdicts[i].value},
+                       {"margin", verdicts[i].margin},
+                       {"where", verdicts[i].where},
+                       {"pass", verdicts[i].margin >= 0.0},
+                       {"status", row[2]},
+                       {"replay", "mast replay " + dir + " --run " + row[0]}});
+    }
+    item["worst_runs"] = worst;
+    ojson targets = ojson::array();
+    for (size_t i = 0; i < per.size(); ++i) {
+      if (per[i].runs == 0) continue;
+      ojson pt;
+      pt["where"] = m->targets[i];
+      add_probability(pt, per[i]);
+      pt["margin"] = margin_stats(per[i].margins);
+      pt["run_of_min_margin"] = std::stoll(per[i].worst_run);
+      targets.push_back(pt);
+    }
+    item["per_target"] = targets;
+    if (all.fail > 0) {
+      const RunVerdict& w = verdicts.front();
+      const Interval iv = clopper_pearson(all.fail, all.runs, kConfidence);
+      failed_lines.push_back(name + " failed in " + std::to_string(all.fail) + " of " +
+                             std::to_string(all.runs) + " runs (p_fail " +
+                             num(double(all.fail) / double(all.runs)) + ", 95% [" + num(iv.lo) +
+                             ", " + num(iv.hi) + "]; worst " + num(w.value) + " " + item["unit"].get<std::string>() +
+                             ", " + w.where + ", run " + t.rows[w.row][0] + ")");
+    }
+    items.push_back(item);
+  }
+
+  ojson j;
+  j["evaluated_runs"] = evaluated.size();
+  j["not_evaluated_numerical_failures"] = t.rows.size() - evaluated.size();
+  Tally any;
+  any.runs = static_cast<std::int64_t>(evaluated.size());
+  for (size_t r : evaluated) any.fail += run_fails[r];
+  ojson a;
+  add_probability(a, any);
+  j["any_requirement"] = a;
+  j["all_met"] = !given.empty() && any.fail == 0 && any.runs > 0;
+  j["items"] = items;
+  std::string verdict;
+  const std::string failures =
+      t.rows.size() > evaluated.size()
+          ? " (" + std::to_string(t.rows.size() - evaluated.size()) +
+                " runs failed numerically and are not counted)"
+          : "";
+  if (given.empty()) {
+    verdict = "no requirements set (/requirements): nothing to verify";
+  } else if (evaluated.empty()) {
+    verdict = "requirements not verified: no run was evaluated" + failures;
+  } else if (any.fail == 0) {
+    const Interval iv = clopper_pearson(0, any.runs, kConfidence);
+    verdict = "all " + std::to_string(given.size()) + " requirements met in " +
+              std::to_string(any.runs) + " runs: p_fail <= " + num(iv.hi) +
+              " (upper end of the 95% Clopper-Pearson interval)" + failures;
+  } else {
+    verdict = "REQUIREMENTS NOT MET in " + std::to_string(any.fail) + " of " +
+              std::to_string(any.runs) + " runs: ";
+    for (size_t i = 0; i < failed_lines.size(); ++i) verdict += (i ? "; " : "") + failed_lines[i];
+    verdict += failures;
+  }
+  j["verdict"] = verdict;
+  return j;
+}
+
+ojson close_approaches_json(const RunsTable& t, std::int64_t evaluated) {
+  long col = -1;
+  for (size_t c = 0; c < t.header.size(); ++c)
+    if (t.header[c] == "any_flyby") col = static_cast<long>(c);
+  Tally f;
+  f.runs = evaluated;
+  for (const auto& r : t.rows)
+    if (col >= 0 && r[2] != "numerical_failure" && r[static_cast<size_t>(col)] == "1") ++f.fail;
+  ojson fly;
+  fly["runs"] = f.fail;
+  fly["of"] = f.runs;
+  fly["p"] = f.runs > 0 ? double(f.fail) / double(f.runs) : 0.0;
+  const Interval iv = clopper_pearson(f.fail, f.runs, kConfidence);
+  fly["ci95_lo"] = iv.lo;
+  fly["ci95_hi"] = iv.hi;
+  ojson j;
+  j["flyby"] = fly;
+  j["note"] = "a close fly-by (range rate changing sign within /collision/flyby_distance_m) is "
+              "a close approach, not a collision";
+  return j;
+}
+
+bool requirements_all_met(const nlohmann::json& s) {
+  // no requirement given, or no run evaluated: nothing failed
+  if (!s.contains("any_requirement")) return true;
+  return s["any_requirement"].value("fail", 0) == 0;
+}
+
+}  // namespace mast

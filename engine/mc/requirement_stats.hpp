@@ -1,0 +1,56 @@
+#pragma once
+// The requirements of a campaign (scenario "requirements", sim/requirements.hpp) over its runs:
+// per requirement and per pair or payload the runs that pass and fail, the failure probability
+// with its 95% Clopper-Pearson interval, margin statistics (min, p1, p50) and the worst runs
+// with their replay command, and one verdict line. Computed from runs.csv alone, the same way
+// evaluate_requirements judges one run (a run of the campaign and `mast replay` of it agree).
+
+#include <cstdint>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mc/runs_table.hpp"
+#include "scenario/scenario.hpp"
+
+namespace mast {
+
+/// A requirement metric of one run, read from runs.csv: the worst value over its targets (the
+/// pairs' minimum surface distance, the payloads' separation velocity or tip-off rate).
+struct RequirementMetric {
+  /// min_clearance_m, min_separation_velocity_mps or max_tip_off_rate_dps.
+  std::string requirement;
+  /// m, m/s, deg/s.
+  std::string unit;
+  /// true: the smallest value is the worst (clearance, separation velocity).
+  bool lower_is_worse = true;
+  /// The pairs "A/B" or payloads measured, and their columns in the table.
+  std::vector<std::string> targets;
+  std::vector<size_t> columns;
+};
+
+/// The three requirement metrics of a runs table (those with no column are left out).
+std::vector<RequirementMetric> requirement_metrics(const RunsTable& t);
+
+/// The worst value of a metric in row r over its targets (NaN when none was measured) and the
+/// target that gave it (index into targets, -1 for none).
+double worst_value(const RequirementMetric& m, const std::vector<std::string>& row, int* target);
+/// A field as a number (NaN when empty).
+double field_value(const std::string& field);
+
+/// The requirements section of mc_summary.json: per requirement the limit, runs evaluated,
+/// passed and failed, p_fail with its 95% interval, value and margin statistics, the worst runs
+/// (replay commands name dir), and per pair or payload the same counts; the runs failing any
+/// requirement; the verdict line. Runs that failed numerically are not evaluated.
+nlohmann::ordered_json requirements_summary(const RunsTable& t, const RequirementsSpec& req,
+                                            const std::string& dir);
+
+/// The close approaches of mc_summary.json, apart from the collisions: the runs with a close
+/// fly-by (any_flyby) of the `evaluated` runs that did not fail, p and its 95% interval.
+nlohmann::ordered_json close_approaches_json(const RunsTable& t, std::int64_t evaluated);
+
+/// Whether a requirements section says that no evaluated run failed a requirement.
+bool requirements_all_met(const nlohmann::json& requirements_section);
+
+}  // namespace mast
