@@ -13,6 +13,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+# NLopt (Debian libnlopt-dev): the derivative-free optimizers of mast worst
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(doctest REQUIRED)
@@ -43,8 +45,8 @@ target_include_directories(mast_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/engine>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_compile_options(mast_objects PRIVATE ${MAST_WARNINGS})
-target_link_libraries(mast_objects PUBLIC PkgConfig::ODE PkgConfig::CCD Eigen3::Eigen
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(mast_objects PUBLIC PkgConfig::ODE PkgConfig::CCD PkgConfig::NLOPT
+                      Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_library(mast_static STATIC $<TARGET_OBJECTS:mast_objects>)
 set_target_properties(mast_static PROPERTIES OUTPUT_NAME mast)

@@ -7,7 +7,7 @@ OUT ?= out/$(basename $(notdir $(SCENARIO)))
 
 # Debian 12 packages the build needs (checked with dpkg, installed only when missing).
 DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev \
-            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js
+            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js libnlopt-dev
 # what `make test-browser` needs on top (headless Chromium opens the reports)
 BROWSER_PKGS := chromium python3
 

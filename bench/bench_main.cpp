@@ -3,6 +3,7 @@
 // `make bench-quick` (no brute-force baseline, shorter campaigns).
 //
 //   mast_bench [--quick] [--no-baseline] [--out FILE]
+//   mast_bench --worst-only [--worst-runs N] [--out FILE]   the worst-case comparison alone
 //
 // Every case runs in a forked child process of its own, so that its peak RSS (getrusage:
 // RUSAGE_SELF for the process that runs it, RUSAGE_CHILDREN for its campaign workers) is its
@@ -17,12 +18,17 @@
 //                            100 and 1000 runs (peak RSS); _no_window sets its
 //                            pre_separation_window_s to 0 (no joint-load window)
 //   free_bodies_21, coast_attached_N, separation_window_N  step costs of the building blocks
+//   worst_case_vs_mc_*       vega_ssms: mast worst's search against a campaign of as many
+//                            runs (500 each, 2 workers; not in --quick): the worst tip-off and
+//                            clearance found, wall and CPU time (worst_case_bench.cpp)
 
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -40,6 +46,7 @@
 #include "mc/campaign.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
+#include "worst_case_bench.hpp"
 
 namespace {
 
@@ -464,7 +471,8 @@ double load_average() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, baseline = true;
+  bool quick = false, baseline = true, worst_only = false;
+  int worst_runs = 500;
   std::string out = MAST_SOURCE_DIR "/bench/results.json";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -475,8 +483,12 @@ int main(int argc, char** argv) {
       baseline = false;
     } else if (a == "--out" && i + 1 < argc) {
       out = argv[++i];
+    } else if (a == "--worst-only") {
+      worst_only = true;
+    } else if (a == "--worst-runs" && i + 1 < argc) {
+      worst_runs = std::max(2, std::atoi(argv[++i]));
     } else {
-      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE]\n");
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--out FILE]\n");
       return 64;
     }
   }
@@ -493,6 +505,32 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     cases.push_back(std::move(c));
   };
+  // the worst-case search against a campaign of as many runs (issue 17), tip-off and clearance
+  auto worst_cases = [&] {
+    ojson all = ojson::array();
+    for (const char* metric : {"max_tip_off_rate_dps", "min_clearance_m"}) {
+      const ojson w = in_child([&] {
+        return mast::bench::worst_case_vs_campaign(MAST_SOURCE_DIR "/scenarios/vega_ssms.json", metric,
+                                                   worst_runs, 2, 7);
+      });
+      std::printf("%s: campaign of %d runs worst %.6g (run %s, %.0f s CPU), search worst %.6g "
+                  "(evaluation %lld, %.0f s CPU): the search finds %s\n",
+                  w.value("case", "?").c_str(), worst_runs, w.value("mc_worst_value", NAN),
+                  w.value("mc_worst_run", "?").c_str(), w.value("mc_cpu_s", NAN),
+                  w.value("search_worst_value", NAN), w.value("search_found_at", -1LL),
+                  w.value("search_cpu_s", NAN), w.value("search_finds_worse", false) ? "worse" : "NOT worse");
+      std::fflush(stdout);
+      all.push_back(w);
+    }
+    return all;
+  };
+  if (worst_only) {
+    results["worst_case_vs_mc"] = worst_cases();
+    std::ofstream f(out);
+    f << results.dump(2) << "\n";
+    std::printf("\nresults in %s\n", out.c_str());
+    return 0;
+  }
 
   add(in_child([] { return run_case("vega_ssms", vega(), 3); }));
   add(in_child([] { return run_case("single_separation", single_separation(true), 5); }));
@@ -580,6 +618,7 @@ int main(int argc, char** argv) {
     }
     results["baseline"] = b;
   }
+  if (!quick) results["worst_case_vs_mc"] = worst_cases();
   results["cases"] = cases;
   results["host"]["load_average_1min_at_end"] = load_average();
   std::ofstream f(out);

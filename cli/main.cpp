@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cmd_mc.hpp"
+#include "cmd_worst.hpp"
 #include "commands.hpp"
 #include "mast/version.hpp"
 
@@ -24,6 +25,8 @@ constexpr const char* kUsage =
     "     [--seed S] [--threads T] [--out DIR] [--runs-range A:B] [--resume | --force] [--quiet]\n"
     "  replay DIR --run K        re-run run K of a campaign alone with full outputs\n"
     "  merge DIR1 DIR2 ... --out DIR  merge campaign shards (disjoint run ranges)\n"
+    "  worst SCENARIO --metric M --evaluations N  worst-case search over the dispersions\n"
+    "     [--seed S] [--threads T] [--starts J] [--from DIR] [--out DIR]\n"
     "  report DIR                write DIR/report.html: 3D playback, plots, tables of a run\n"
     "                            or histograms of a Monte Carlo campaign\n"
     "\n"
@@ -31,7 +34,8 @@ constexpr const char* kUsage =
     "  mast --version            print the version\n"
     "\n"
     "exit status: 0 ok, 1 collision (run --fail-on-collision), 2 invalid input (or an output\n"
-    "directory refused), 3 numerical failure, 64 usage error, 130 campaign interrupted\n";
+    "directory refused), 3 numerical failure, 4 a requirement failed (run/mc\n"
+    "--fail-on-requirement), 64 usage error, 130 campaign interrupted\n";
 
 }  // namespace
 
@@ -57,6 +61,7 @@ int main(int argc, char** argv) {
   if (cmd == "replay") return mast::cli::cmd_replay(args);
   if (cmd == "merge") return mast::cli::cmd_merge(args);
   if (cmd == "report") return mast::cli::cmd_report(args);
+  if (cmd == "worst") return mast::cli::cmd_worst(args);
   std::fprintf(stderr, "mast: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
   return mast::cli::kUsage;
 }
