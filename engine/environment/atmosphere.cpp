@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "environment/msis_density.hpp"
+
 namespace mast {
 
 namespace {
@@ -179,6 +181,8 @@ double density_kgpm3(const AtmosphereSpec& spec, const Vec3& pos_eci_m, double t
       const double jd_tt = spec.epoch_julian_date + t_s_since_epoch / kSecondsPerDay;
       return density_harris_priester_kgpm3(pos_eci_m, sun_direction_eci(jd_tt), spec.hp_exponent);
     }
+    case AtmosphereModel::kNrlmsise00:
+      return density_nrlmsise00_kgpm3(spec, pos_eci_m, t_s_since_epoch);
   }
   return 0.0;
 }

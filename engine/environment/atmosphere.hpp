@@ -1,14 +1,34 @@
 #pragma once
-// Neutral atmosphere density: piecewise exponential (Vallado Table 8-4) and Harris-Priester
-// with the diurnal bulge (Montenbruck & Gill Table 3.8), plus the low-precision Sun direction and
-// the calendar-to-Julian-date conversion they need.
+// Neutral atmosphere density: piecewise exponential (Vallado Table 8-4), Harris-Priester
+// with the diurnal bulge (Montenbruck & Gill Table 3.8) and NRLMSISE-00 (nrlmsise00.hpp, placed
+// by msis_density.hpp), plus the low-precision Sun direction and the calendar-to-Julian-date
+// conversion they need.
+
+#include <array>
 
 #include "core/types.hpp"
 
 namespace mast {
 
 /// Which density model is evaluated.
-enum class AtmosphereModel { kExponential, kHarrisPriester };
+enum class AtmosphereModel { kExponential, kHarrisPriester, kNrlmsise00 };
+
+/// Solar and geomagnetic activity of an NRLMSISE-00 run, held constant over the run. The
+/// defaults are moderate activity (the model's own reference values).
+struct SpaceWeather {
+  /// Daily 10.7 cm solar radio flux of the previous day, sfu (1e-22 W m^-2 Hz^-1). Typical 70
+  /// (solar minimum) to 250 (maximum).
+  double f107_sfu = 150.0;
+  /// Its 81-day mean centred on the day, sfu.
+  double f107_avg_sfu = 150.0;
+  /// Daily geomagnetic index Ap, 0 to 400. Typical 4 (quiet) to 100 (storm).
+  double ap_daily = 4.0;
+  /// True: the 3-hour mode of the model, with ap_3hour.
+  bool use_ap_3hour = false;
+  /// 3-hour ap: the current time, 3, 6 and 9 hours before, the mean of the eight values 12 to
+  /// 33 hours before, and of the eight 36 to 57 hours before.
+  std::array<double, 6> ap_3hour{};
+};
 
 /// Atmosphere definition of a run. Complete the defaults you need; a new field never breaks
 /// callers.
@@ -20,6 +40,12 @@ struct AtmosphereSpec {
   /// Harris-Priester cosine exponent n (dimensionless): 2 for low-inclination orbits up to 6
   /// for polar orbits.
   double hp_exponent = 2.0;
+  /// NRLMSISE-00 activity.
+  SpaceWeather space_weather;
+  /// Angle of ECEF x from ECI x at the epoch, rad, and the Earth's rotation rate, rad/s: the
+  /// longitude of a position for NRLMSISE-00 (the loader copies them from the environment).
+  double earth_angle_at_epoch_rad = 0.0;
+  double earth_rotation_rate_radps = 7.2921158553e-5;
 };
 
 /// TT - UTC since 2017-01-01 (37 leap seconds + 32.184 s), s. Add kTtMinusUtc_s / 86400 to a
@@ -61,7 +87,8 @@ double julian_date_from_utc(int year, int month, int day, int hour, int minute, 
 Vec3 sun_direction_eci(double julian_date_tt);
 
 /// Density of the model in spec at pos_eci_m, t_s_since_epoch seconds after the epoch,
-/// kg/m^3. Harris-Priester uses the Sun direction at epoch + t.
+/// kg/m^3. Harris-Priester uses the Sun direction at epoch + t; NRLMSISE-00 the date, time,
+/// geodetic position and local solar time at epoch + t (msis_density.hpp).
 double density_kgpm3(const AtmosphereSpec& spec, const Vec3& pos_eci_m, double t_s_since_epoch);
 
 }  // namespace mast

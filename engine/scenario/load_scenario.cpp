@@ -330,18 +330,7 @@ void read_simulation(JsonObject& o, SimulationSpec& sim) {
       sim.gravity.model = it->second;
   }
   sim.drag = env.boolean("drag", false).value_or(false);
-  JsonObject atm = env.object("atmosphere", false);
-  if (const auto model = atm.string("model", false)) {
-    if (*model == "exponential")
-      sim.atmosphere.model = AtmosphereModel::kExponential;
-    else if (*model == "harris_priester")
-      sim.atmosphere.model = AtmosphereModel::kHarrisPriester;
-    else
-      atm.error("model", "must be \"exponential\" or \"harris_priester\" (got \"" + *model + "\")");
-  }
-  const auto hp_n = atm.number("hp_exponent", false);
-  if (atm.check_range("hp_exponent", hp_n, 2.0, 6.0) && hp_n) sim.atmosphere.hp_exponent = *hp_n;
-  atm.finish();
+  detail::read_atmosphere(env, sim.atmosphere);
   sim.earth_angle_at_epoch_rad = env.number_or("earth_rotation_angle_at_epoch_deg", 0.0) * kDegToRad;
   JsonObject earth = env.object("earth", false);
   EarthConstants& c = sim.gravity.earth;
@@ -354,6 +343,9 @@ void read_simulation(JsonObject& o, SimulationSpec& sim) {
   c.rotation_rate_radps = earth.number_or("rotation_rate_radps", c.rotation_rate_radps);
   earth.finish();
   env.finish();
+  // nrlmsise00 needs the longitude: the ecef frame's angle and rate
+  sim.atmosphere.earth_angle_at_epoch_rad = sim.earth_angle_at_epoch_rad;
+  sim.atmosphere.earth_rotation_rate_radps = c.rotation_rate_radps;
   o.finish();
 }
 

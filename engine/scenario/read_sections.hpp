@@ -39,6 +39,9 @@ void check_routes_used(const RoutingTable& t, const Scenario& sc, Diagnostics& d
 /// No payload overlaps the structure or another payload at t = 0.
 void check_overlaps(const Scenario& sc, Diagnostics& diag);
 
+/// /simulation/environment/atmosphere: the density model and the space weather.
+void read_atmosphere(JsonObject& env, AtmosphereSpec& spec);
+
 /// /collision and /requirements.
 void read_collision(JsonObject& top, Scenario& sc);
 

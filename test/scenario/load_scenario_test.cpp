@@ -600,7 +600,7 @@ TEST_CASE("loader: simulation") {
       {"gravity_model number", [&](json& j) { sim(j)["environment"]["gravity_model"] = 2; },
        "/simulation/environment/gravity_model", "must be a string"},
       {"unknown atmosphere", [&](json& j) { sim(j)["environment"]["atmosphere"] = {{"model", "msis"}}; },
-       "/simulation/environment/atmosphere/model", "must be \"exponential\" or \"harris_priester\""},
+       "/simulation/environment/atmosphere/model", "must be \"exponential\", \"harris_priester\" or \"nrlmsise00\""},
       {"bad epoch", [&](json& j) { j["epoch_utc"] = "21/06/2026"; }, "/epoch_utc",
        "must be a UTC time like"},
       {"drag string", [&](json& j) { sim(j)["environment"]["drag"] = "false"; },
