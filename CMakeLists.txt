@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(mast VERSION 0.2.0 LANGUAGES C CXX)
+project(mast VERSION 0.3.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -30,6 +30,8 @@ endif()
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/mast/version.hpp @ONLY)
 
 file(GLOB_RECURSE MAST_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+# the MPI campaign is not in the library (libmast.so does not depend on MPI): mast_mpi below
+list(FILTER MAST_ENGINE_SOURCES EXCLUDE REGEX "/engine/mc/campaign_mpi(_none)?\\.cpp$")
 # the visual report's page template, embedded in the library (engine/report/template/)
 set(MAST_REPORT_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/engine/report/template)
 set(MAST_REPORT_TEMPLATE_CPP ${CMAKE_BINARY_DIR}/generated/report_template.cpp)
@@ -61,7 +63,21 @@ target_link_libraries(mast_shared PUBLIC mast_objects)
 file(GLOB MAST_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(mast ${MAST_CLI_SOURCES})
 target_compile_options(mast PRIVATE ${MAST_WARNINGS})
-target_link_libraries(mast PRIVATE mast_static)
+
+# MPI campaigns (mast mc --mpi; engine/mc/campaign_mpi.hpp), when MPI is found (Open MPI:
+# Debian libopenmpi-dev, openmpi-bin); without it the build works and --mpi says so
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(mast_mpi STATIC engine/mc/campaign_mpi.cpp)
+  target_link_libraries(mast_mpi PUBLIC mast_static PRIVATE MPI::MPI_CXX)
+  message(STATUS "MPI campaigns: on (${MPIEXEC_EXECUTABLE})")
+else()
+  add_library(mast_mpi STATIC engine/mc/campaign_mpi_none.cpp)
+  target_link_libraries(mast_mpi PUBLIC mast_static)
+  message(STATUS "MPI campaigns: off (MPI not found; mast mc --mpi says so)")
+endif()
+target_compile_options(mast_mpi PRIVATE ${MAST_WARNINGS})
+target_link_libraries(mast PRIVATE mast_mpi)
 
 # benchmarks (off in the sanitizer builds, which never run them)
 option(MAST_BUILD_BENCH "Build the benchmarks (mast_bench)" ON)
@@ -69,8 +85,13 @@ if(MAST_BUILD_BENCH)
 file(GLOB MAST_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(mast_bench ${MAST_BENCH_SOURCES})
 target_compile_options(mast_bench PRIVATE ${MAST_WARNINGS})
-target_compile_definitions(mast_bench PRIVATE MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(mast_bench PRIVATE MAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           MAST_CLI_PATH="$<TARGET_FILE:mast>")
 target_link_libraries(mast_bench PRIVATE mast_static)
+add_dependencies(mast_bench mast)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(mast_bench PRIVATE MAST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 endif()
 
 # tests
@@ -87,6 +108,12 @@ function(mast_test_executable name)
   target_link_libraries(${name} PRIVATE mast_static doctest::doctest)
   add_dependencies(${name} mast)
 endfunction()
+# the MPI campaign test runs mpirun when MPI was found (on that one file: the others' compile
+# lines, and so their ccache entries, stay as they are)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  set_source_files_properties(test/mc/campaign_mpi_test.cpp PROPERTIES
+                              COMPILE_DEFINITIONS "MAST_MPIEXEC=\"${MPIEXEC_EXECUTABLE}\"")
+endif()
 mast_test_executable(mast_tests ${MAST_TEST_SOURCES})
 # the concurrent parts only (campaign workers, interrupts), for the ThreadSanitizer build
 # (make test-tsan): the suite's other files need not be compiled there

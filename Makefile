@@ -7,7 +7,7 @@ OUT ?= out/$(basename $(notdir $(SCENARIO)))
 
 # Debian 12 packages the build needs (checked with dpkg, installed only when missing).
 DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev \
-            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js libnlopt-dev
+            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js libnlopt-dev libopenmpi-dev openmpi-bin
 # what `make test-browser` needs on top (headless Chromium opens the reports)
 BROWSER_PKGS := chromium python3
 
@@ -57,8 +57,9 @@ test-asan: deps
 	cd build-asan && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^c_api\.python_example$$'
 
 # ThreadSanitizer on the code that runs concurrently: two simulations on two threads through
-# the C ABI (c_api_threads_test), and the campaign tests (test/mc: forked workers, 1 and 2 of
-# them, SIGKILL/SIGINT + resume; mast_tests_mc, with the mast binary instrumented too).
+# the C ABI (c_api_threads_test), batch campaigns on worker threads (c_api_mc_threads_test),
+# and the campaign tests (test/mc: forked workers and worker threads, SIGKILL/SIGINT + resume,
+# the directory lock; mast_tests_mc, with the mast binary instrumented too).
 # test/tsan.supp holds the (justified) suppressions for the uninstrumented Debian libode.
 TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
 TSAN_ENV := TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1 suppressions=$(CURDIR)/test/tsan.supp"
@@ -66,8 +67,10 @@ test-tsan: deps
 	cmake -S . -B build-tsan $(SAN_CMAKE) -DCMAKE_CXX_FLAGS="$(TSAN_FLAGS)" \
 	  -DCMAKE_C_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
 	  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread"
-	cmake --build build-tsan -j $(JOBS) --target mast_tests_mc mast c_api_threads_test
+	cmake --build build-tsan -j $(JOBS) --target mast_tests_mc mast c_api_threads_test \
+	  c_api_mc_threads_test
 	cd build-tsan && $(TSAN_ENV) ./c_api_threads_test
+	cd build-tsan && $(TSAN_ENV) ./c_api_mc_threads_test
 	cd build-tsan && $(TSAN_ENV) ./mast_tests_mc
 
 # libFuzzer on the scenario loader and the assembly (fuzz/scenario_fuzz.cpp), FUZZ_TIME seconds

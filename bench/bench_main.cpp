@@ -2,7 +2,7 @@
 // bench/results.json. Run with `make bench` (everything, ~15 min on 2 free cores) or
 // `make bench-quick` (no brute-force baseline, shorter campaigns).
 //
-//   mast_bench [--quick] [--no-baseline] [--out FILE]
+//   mast_bench [--quick] [--no-baseline] [--only campaigns] [--out FILE]
 //   mast_bench --worst-only [--worst-runs N] [--out FILE]   the worst-case comparison alone
 //
 // Every case runs in a forked child process of its own, so that its peak RSS (getrusage:
@@ -21,6 +21,8 @@
 //   worst_case_vs_mc_*       vega_ssms: mast worst's search against a campaign of as many
 //                            runs (500 each, 2 workers; not in --quick): the worst tip-off and
 //                            clearance found, wall and CPU time (worst_case_bench.cpp)
+//   campaigns (bench_mpi.cpp)  MPI ranks 1 vs 2, MPI's CPU per run, memory up to 100,000 runs;
+//                            --only campaigns runs these alone
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -47,6 +49,8 @@
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
 #include "worst_case_bench.hpp"
+
+nlohmann::ordered_json mast_bench_campaign_cases(bool quick);
 
 namespace {
 
@@ -471,7 +475,7 @@ double load_average() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, baseline = true, worst_only = false;
+  bool quick = false, baseline = true, worst_only = false, only_campaigns = false;
   int worst_runs = 500;
   std::string out = MAST_SOURCE_DIR "/bench/results.json";
   for (int i = 1; i < argc; ++i) {
@@ -487,8 +491,11 @@ int main(int argc, char** argv) {
       worst_only = true;
     } else if (a == "--worst-runs" && i + 1 < argc) {
       worst_runs = std::max(2, std::atoi(argv[++i]));
+    } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "campaigns") {
+      ++i;
+      only_campaigns = true;
     } else {
-      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--out FILE]\n");
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--out FILE] | --only campaigns [--quick] [--out FILE]\n");
       return 64;
     }
   }
@@ -496,6 +503,14 @@ int main(int argc, char** argv) {
   results["generated_utc"] = utc_now();
   results["host"] = {{"cores", sysconf(_SC_NPROCESSORS_ONLN)}, {"load_average_1min_at_start", load_average()}};
   results["quick"] = quick;
+  if (only_campaigns) {
+    if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_campaigns.json";
+    results["campaigns"] = mast_bench_campaign_cases(quick);
+    results["host"]["load_average_1min_at_end"] = load_average();
+    std::ofstream(out) << results.dump(2) << "\n";
+    std::printf("\nresults in %s\n", out.c_str());
+    return 0;
+  }
   ojson cases = ojson::array();
   std::printf("%-34s %6s %6s %5s %10s %10s %9s %11s %9s %11s %7s %7s\n", "case", "bodies", "runs",
               "wrk", "wall_s", "runs/s", "runs/cpu", "steps", "us/step", "rt_factor", "rss_MB",
@@ -619,6 +634,8 @@ int main(int argc, char** argv) {
     results["baseline"] = b;
   }
   if (!quick) results["worst_case_vs_mc"] = worst_cases();
+  std::printf("\ncampaigns (MPI, memory):\n");
+  results["campaigns"] = mast_bench_campaign_cases(quick);
   results["cases"] = cases;
   results["host"]["load_average_1min_at_end"] = load_average();
   std::ofstream f(out);

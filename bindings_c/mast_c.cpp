@@ -4,6 +4,7 @@
 #include "include/mast/mast.h"
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <exception>
 #include <algorithm>
@@ -727,14 +728,17 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
     write_errbuf(errbuf, errbuf_size, "mast_mc_run: options is NULL");
     return MAST_INVALID_ARGUMENT;
   }
-  if (!read_options(options, sizeof(mast_mc_options), opt, err, "mast_mc_options")) {
+  // 56 bytes: the 0.2.0 struct, before flags
+  if (!read_options(options, offsetof(mast_mc_options, flags), opt, err, "mast_mc_options")) {
     write_errbuf(errbuf, errbuf_size, err);
     return MAST_INVALID_ARGUMENT;
   }
   if (opt.runs < 1 || opt.workers < 0 || opt.out_dir == nullptr || opt.out_dir[0] == '\0' ||
-      (opt.resume != 0 && opt.resume != 1)) {
+      (opt.resume != 0 && opt.resume != 1) || (opt.flags & ~MAST_MC_THREADS) != 0 ||
+      opt.reserved_0_3 != 0) {
     write_errbuf(errbuf, errbuf_size,
-                 "mast_mc_run: needs runs >= 1, workers >= 0, a non-empty out_dir, resume 0 or 1");
+                 "mast_mc_run: needs runs >= 1, workers >= 0, a non-empty out_dir, resume 0 or 1, "
+                 "flags of MAST_MC_THREADS only");
     return MAST_INVALID_ARGUMENT;
   }
   if (!r.ok()) {
@@ -752,6 +756,7 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
   c.threads = opt.workers > 0 ? opt.workers : static_cast<int>(cores > 0 ? cores : 1);
   c.out_dir = opt.out_dir;
   c.resume = opt.resume == 1;
+  c.worker_threads = (opt.flags & MAST_MC_THREADS) != 0;
   if (opt.progress != nullptr) {
     const mast_mc_progress_fn fn = opt.progress;
     void* user = opt.user;

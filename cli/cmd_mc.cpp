@@ -18,6 +18,7 @@
 
 #include "commands.hpp"
 #include "core/errors.hpp"
+#include "mc_mpi.hpp"
 #include "out_dir.hpp"
 #include "mc/campaign.hpp"
 #include "mc/requirement_stats.hpp"
@@ -32,8 +33,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kMcHelp =
-    "usage: mast mc SCENARIO --runs N [--seed S] [--threads T] [--out DIR] [--runs-range A:B]\n"
-    "               [--resume | --force] [--fail-on-requirement] [--quiet]\n"
+    "usage: mast mc SCENARIO --runs N [--seed S] [--threads T | --mpi] [--out DIR]\n"
+    "               [--runs-range A:B] [--resume | --force] [--fail-on-requirement] [--quiet]\n"
     "\n"
     "Runs a Monte Carlo campaign of the scenario's dispersions (its \"dispersions\" section;\n"
     "docs/monte_carlo.md): runs 0..N-1, or only A..B-1 with --runs-range (a shard). The draws of\n"
@@ -47,12 +48,18 @@ constexpr const char* kMcHelp =
     "                   runs) with a verdict line, the sensitivity of the margins\n"
     "\n"
     "  --seed S        campaign seed (default 1)\n"
-    "  --threads T     worker threads (default: the number of cores)\n"
+    "  --threads T     worker processes (default: the number of cores)\n"
+    "  --mpi           run on the ranks of an MPI job: mpirun -n K mast mc ... --mpi (or srun);\n"
+    "                  rank 0 writes DIR, every rank runs runs (one at a time: one rank per\n"
+    "                  core); the same runs.csv as without MPI\n"
     "  --resume        continue an interrupted campaign in DIR (same scenario, seed, range)\n"
     "  --force         replace the outputs of a previous campaign in DIR (without --force or\n"
     "                  --resume, a DIR that holds them is refused)\n"
     "  --fail-on-requirement  exit 4 when any run failed a requirement of /requirements\n"
     "  --quiet         no progress (progress is shown only when stderr is a terminal)\n"
+    "\n"
+    "DIR is locked while the campaign runs (DIR/mast.lock): a second mast mc, --resume, merge or\n"
+    "replay into it is refused at once (exit 2), naming the PID of the process that holds it.\n"
     "\n"
     "SIGINT (Ctrl-C) or SIGTERM: the runs in progress finish, runs.csv keeps every row in run\n"
     "order, mc_summary.json is written with \"status\": \"partial\", and mast exits 130;\n"
@@ -180,6 +187,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   std::uint64_t seed = 1;
   long long threads = std::max(1u, std::thread::hardware_concurrency());
   bool resume = false, quiet = false, force = false, fail_on_requirement = false;
+  bool mpi = false, threads_given = false;
   auto usage = [&](const std::string& why) {
     std::fprintf(stderr, "mast mc: %s\n\n%s", why.c_str(), kMcHelp);
     return kUsage;
@@ -196,6 +204,9 @@ int cmd_mc(const std::vector<std::string>& args) {
     } else if (a == "--threads" && has_value) {
       if (!parse_int(args[++i], threads) || threads < 1 || threads > 1024)
         return usage("--threads needs an integer in [1, 1024]");
+      threads_given = true;
+    } else if (a == "--mpi") {
+      mpi = true;
     } else if (a == "--out" && has_value) {
       out_dir = args[++i];
     } else if (a == "--runs-range" && has_value) {
@@ -225,15 +236,37 @@ int cmd_mc(const std::vector<std::string>& args) {
   if (runs && range && range->second > *runs)
     return usage("--runs-range must lie within the --runs N runs 0..N-1");
   if (resume && force) return usage("--resume and --force exclude each other");
+  if (mpi && threads_given)
+    return usage("--threads and --mpi exclude each other (under MPI each rank runs one run at a "
+                 "time: start one rank per core)");
   if (out_dir.empty())
     out_dir = (fs::path("out") / (fs::path(scenario).stem().string() + "_mc")).string();
 
+  // --mpi: every rank runs this command; rank 0 owns DIR and the others serve it (mc_mpi.hpp)
+  std::unique_ptr<McMpi> mpi_job;
+  if (mpi && !(mpi_job = McMpi::start())) return kInvalidInput;
+  const bool root = !mpi_job || mpi_job->root();
   std::string digest;
-  const auto sc = load_with_digest(scenario, digest);
+  std::shared_ptr<const Scenario> sc;
+  if (root) sc = load_with_digest(scenario, digest);
+  if (mpi_job && !mpi_job->load_on_every_rank(scenario, sc, digest)) return kInvalidInput;
   if (!sc) return kInvalidInput;
-  // a new campaign never mixes with an old one's files (--resume is the legitimate reuse)
-  if (!resume && !prepare_out_dir("mc", out_dir, campaign_output_names(), force))
-    return kInvalidInput;
+  // one process per campaign directory; a new campaign never mixes with an old one's files
+  // (--resume is the legitimate reuse)
+  std::optional<DirLock> lock;
+  bool refused = false;
+  if (root) {
+    lock = lock_out_dir("mc", out_dir);
+    refused = !lock || (!resume && !prepare_out_dir("mc", out_dir, campaign_output_names(), force));
+  }
+  if (mpi_job) refused = mpi_job->any(refused);
+  if (refused) return kInvalidInput;
+  if (!root) {
+    install_stop_handlers();
+    return mpi_job->serve(*sc, seed, &g_stop);
+  }
+  // rank 0 of an MPI job ends with the others (they exit with its status)
+  auto done = [&](int status) { return mpi_job ? mpi_job->finish(status) : status; };
 
   CampaignOptions opt;
   opt.scenario_path = fs::absolute(scenario).lexically_normal().string();
@@ -244,10 +277,16 @@ int cmd_mc(const std::vector<std::string>& args) {
   opt.threads = static_cast<int>(threads);
   opt.out_dir = out_dir;
   opt.resume = resume;
+  opt.caller_holds_lock = true;
+  if (mpi_job) {
+    opt.executor = mpi::coordinator();
+    threads = mpi_job->ranks();
+  }
   opt.stop = &g_stop;
   install_stop_handlers();
   const auto t0 = std::chrono::steady_clock::now();
-  const bool show = !quiet && isatty(2);
+  // under mpirun, a rank's stdout is the job's terminal but its stderr a pipe
+  const bool show = !quiet && (isatty(2) || (mpi_job && isatty(1)));
   if (show) {
     opt.progress = [&](const CampaignProgress& p) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -265,15 +304,15 @@ int cmd_mc(const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
     if (show) std::fputc('\n', stderr);
     std::fprintf(stderr, "mast mc: %s\n", e.what());
-    return kInvalidInput;
+    return done(kInvalidInput);
   }
   if (show) std::fputc('\n', stderr);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!quiet)
-    std::printf("%s: %lld runs (%lld now, %lld threads) in %.2f s, %.2f runs/s; %lld stopped by a "
+    std::printf("%s: %lld runs (%lld now, %lld %s) in %.2f s, %.2f runs/s; %lld stopped by a "
                 "collision, %lld failed; outputs in %s\n",
                 sc->name.c_str(), static_cast<long long>(p.done), static_cast<long long>(p.ran_now),
-                threads, wall, wall > 0 ? double(p.ran_now) / wall : 0.0,
+                threads, mpi_job ? "MPI ranks" : "threads", wall, wall > 0 ? double(p.ran_now) / wall : 0.0,
                 static_cast<long long>(p.collisions), static_cast<long long>(p.failures),
                 out_dir.c_str());
   if (p.interrupted) {
@@ -282,9 +321,9 @@ int cmd_mc(const std::vector<std::string>& args) {
                  "partial); complete it with the same command and --resume\n",
                  static_cast<long long>(p.done), static_cast<long long>(p.total),
                  out_dir.c_str());
-    return kInterrupted;
+    return done(kInterrupted);
   }
-  return requirements_verdict(out_dir, quiet, fail_on_requirement);
+  return done(requirements_verdict(out_dir, quiet, fail_on_requirement));
 }
 
 int cmd_replay(const std::vector<std::string>& args) {
@@ -341,6 +380,8 @@ int cmd_replay(const std::vector<std::string>& args) {
     } catch (const std::exception& e) {
       draw_error = e.what();
     }
+    const std::optional<DirLock> lock = lock_out_dir("replay", out_dir);
+    if (!lock) return kInvalidInput;
     if (!prepare_out_dir("replay", out_dir, run_output_names(), force)) return kInvalidInput;
     const fs::path out(out_dir);
     const std::string header = runs_csv_header(layout) + "\n";
@@ -425,9 +466,11 @@ int cmd_merge(const std::vector<std::string>& args) {
       return kInvalidInput;
     }
   }
+  const std::optional<DirLock> lock = lock_out_dir("merge", out_dir);
+  if (!lock) return kInvalidInput;
   if (!prepare_out_dir("merge", out_dir, campaign_output_names(), force)) return kInvalidInput;
   try {
-    const std::int64_t n = merge_campaigns(dirs, out_dir);
+    const std::int64_t n = merge_campaigns(dirs, out_dir, true);
     if (!quiet)
       std::printf("merged %lld runs from %zu shards into %s\n", static_cast<long long>(n),
                   dirs.size(), out_dir.c_str());

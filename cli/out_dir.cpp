@@ -68,4 +68,13 @@ bool prepare_out_dir(const std::string& command, const std::string& dir,
   return true;
 }
 
+std::optional<DirLock> lock_out_dir(const std::string& command, const std::string& dir) {
+  try {
+    return DirLock::acquire(dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mast %s: %s\n", command.c_str(), e.what());
+    return std::nullopt;
+  }
+}
+
 }  // namespace mast::cli

@@ -1,8 +1,11 @@
 #pragma once
 // Output directories of the commands: never silently mixed with a previous run.
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "mc/dir_lock.hpp"
 
 namespace mast::cli {
 
@@ -17,5 +20,10 @@ const std::vector<std::string>& campaign_output_names();
 /// the directory is refused or cannot be created.
 bool prepare_out_dir(const std::string& command, const std::string& dir,
                      const std::vector<std::string>& names, bool force);
+
+/// Takes the exclusive lock on dir (creating it), held until the returned lock is destroyed.
+/// When another process holds it, prints why (naming its PID) and returns nothing: the command
+/// then exits 2.
+std::optional<DirLock> lock_out_dir(const std::string& command, const std::string& dir);
 
 }  // namespace mast::cli

@@ -88,7 +88,12 @@ class _McOptions(ctypes.Structure):
                 ("runs", ctypes.c_int64), ("seed", ctypes.c_uint64),
                 ("out_dir", ctypes.c_char_p), ("progress", _PROGRESS),
                 ("user", ctypes.c_void_p), ("resume", ctypes.c_int32),
-                ("reserved", ctypes.c_int32)]
+                ("reserved", ctypes.c_int32),
+                # 0.3.0
+                ("flags", ctypes.c_uint32), ("reserved_0_3", ctypes.c_uint32)]
+
+
+MC_THREADS = 1  # MAST_MC_THREADS
 
 
 class _McResult(ctypes.Structure):
@@ -397,11 +402,14 @@ class Sim:
         self._check(library().mast_set_upper_stage_state(self._h, float(t_s), ctypes.byref(s)))
 
 
-def mc_run(scenario, runs, seed, out_dir, workers=0, progress=None, resume=False, json_text=None):
+def mc_run(scenario, runs, seed, out_dir, workers=0, progress=None, resume=False, json_text=None,
+           threads=False):
     """A batch Monte Carlo campaign (as `mast mc`) of a scenario file (or of json_text when
     scenario is None) into out_dir. progress(done, total, collisions) is called after each
     row; a true return value stops the campaign (MastError with status CANCELLED; out_dir then
-    holds the complete rows so far, resume=True continues). Returns a dict of counts."""
+    holds the complete rows so far, resume=True continues). threads=True runs the workers as
+    threads of this process instead of forked processes (the same results). Returns a dict of
+    counts."""
     cb = _PROGRESS(0)
     if progress is not None:
         def _cb(_user, done, total, collisions):
@@ -411,7 +419,8 @@ def mc_run(scenario, runs, seed, out_dir, workers=0, progress=None, resume=False
                 return 1
         cb = _PROGRESS(_cb)
     opt = _McOptions(ctypes.sizeof(_McOptions), int(workers), int(runs), int(seed),
-                     os.fspath(out_dir).encode(), cb, None, 1 if resume else 0, 0)
+                     os.fspath(out_dir).encode(), cb, None, 1 if resume else 0, 0,
+                     MC_THREADS if threads else 0, 0)
     res = _McResult()
     err = ctypes.create_string_buffer(1 << 16)
     if scenario is not None:

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mc/campaign_workers.hpp"
 #include "mc/runs_table.hpp"
 #include "scenario/scenario.hpp"
 
@@ -44,8 +45,18 @@ struct CampaignOptions {
   /// Runs [run_begin, run_end).
   std::int64_t run_begin = 0, run_end = 0;
   /// Workers (>= 1): 1 runs in this process; more fork worker processes (a worker can be ended
-  /// at once on a cancel, and SIGINT reaches each worker's run loop).
+  /// at once on a cancel, and SIGINT reaches each worker's run loop), or start threads.
   int threads = 1;
+  /// The workers are threads of this process, each with its own Simulation, instead of forked
+  /// processes (the C ABI's MAST_MC_THREADS: a multi-threaded host should not fork). The same
+  /// runs.csv; a cancel waits for the runs in progress (their rows are not written).
+  bool worker_threads = false;
+  /// Runs the job instead of the workers above (an MPI campaign: mc/campaign_mpi.hpp). May be
+  /// empty.
+  CampaignExecutor executor;
+  /// The caller holds out_dir's DirLock (mc/dir_lock.hpp); otherwise run_campaign takes it and
+  /// throws DirLockedError when another process holds it.
+  bool caller_holds_lock = false;
   std::string out_dir;
   /// Continue the campaign in out_dir: keep its complete rows, run only the missing runs.
   bool resume = false;
@@ -90,8 +101,10 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
 
 /// Merges shard directories (same scenario digest, seed and header; disjoint runs) into
 /// out_dir: campaign.json, runs.csv (in run order), mc_summary.json. Returns the rows merged.
-/// Throws std::runtime_error on a mismatch or an overlap.
-std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir);
+/// Throws std::runtime_error on a mismatch or an overlap, DirLockedError when a shard is being
+/// written (its lock is held) or out_dir is locked (unless caller_holds_lock).
+std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir,
+                             bool caller_holds_lock = false);
 
 /// FNV-1a 64-bit digest of a text, as 16 hex digits.
 std::string text_digest(const std::string& text);

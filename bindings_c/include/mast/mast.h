@@ -61,13 +61,14 @@ extern "C" {
 
 /* The version this header belongs to: major * 10000 + minor * 100 + patch. Compare it with
  * mast_version_number() at run time to detect a header/library mismatch. */
-#define MAST_VERSION_NUMBER 200
-#define MAST_VERSION_TEXT "0.2.0"
+#define MAST_VERSION_NUMBER 300
+#define MAST_VERSION_TEXT "0.3.0"
 
 /* History: 0.1.0 the first ABI; 0.2.0 added create options (a Monte Carlo draw, host-driven
  * mode: mast_create_from_json_ex, mast_create_from_file_ex, mast_dispersion_count,
  * mast_dispersion, mast_run_seed, mast_set_upper_stage_state, mast_host_driven), batch Monte
- * Carlo (mast_mc_run_file, mast_mc_run_json) and the status codes 9, 10, 11. A minor version
+ * Carlo (mast_mc_run_file, mast_mc_run_json) and the status codes 9, 10, 11; 0.3.0 appended
+ * flags to mast_mc_options (MAST_MC_THREADS: worker threads). A minor version
  * only adds; a function, struct or enum value of an older minor version never changes. */
 
 /* The library's version number, major * 10000 + minor * 100 + patch (e.g. 200 for 0.2.0). */
@@ -425,7 +426,8 @@ MAST_API mast_status mast_host_driven(const mast_sim* sim, int32_t* on, double* 
 
 /* Progress callback: called on the calling thread after each row written, with the rows in
  * runs.csv, the total and the collisions so far. Return 0 to go on, non-zero to stop: the
- * campaign stops at once (worker processes are ended), mast_mc_run_* returns MAST_CANCELLED,
+ * campaign stops at once (worker processes are ended; worker threads finish the run they are
+ * in), mast_mc_run_* returns MAST_CANCELLED,
  * and DIR holds campaign.json and runs.csv with the header and the complete rows of runs
  * 0 .. done-1 (nothing of the runs in flight), and no mc_summary.json: resume it with
  * resume = 1 (or `mast mc ... --resume`). */
@@ -436,7 +438,8 @@ typedef int32_t (*mast_mc_progress_fn)(void* user, int64_t runs_done, int64_t ru
 struct mast_mc_options {
   /* sizeof(struct mast_mc_options); at least the 0.2.0 size (56 bytes on LP64). */
   uint32_t struct_size;
-  /* Worker processes (POSIX fork); 0: one per core. Results do not depend on it. */
+  /* Workers: processes (POSIX fork), or threads with MAST_MC_THREADS; 0: one per core.
+   * Results do not depend on it. */
   int32_t workers;
   /* Runs 0 .. runs-1, runs >= 1. */
   int64_t runs;
@@ -450,7 +453,17 @@ struct mast_mc_options {
   /* 1: continue the campaign in out_dir (keep its complete rows, run the missing ones). */
   int32_t resume;
   int32_t reserved;
+  /* --- 0.3.0 (a struct_size of 56, the 0.2.0 size, leaves these zero) --- */
+  /* MAST_MC_* bits. */
+  uint32_t flags;
+  uint32_t reserved_0_3;
 };
+/* Run the workers as threads of the calling process (each with its own simulation and ODE
+ * world) instead of forked processes: for a host that must not fork (a multi-threaded host,
+ * an interpreter). runs.csv is byte-identical to the processes' (and `mast mc`'s). A cancel
+ * from the callback then waits for the runs in progress (at most one per thread; their rows
+ * are not written). (0.3.0) */
+#define MAST_MC_THREADS 1u
 
 /* Counts of a batch run (may be NULL). */
 struct mast_mc_result {
@@ -461,7 +474,11 @@ struct mast_mc_result {
   int64_t failures;
 };
 
-/* Runs a campaign of a scenario file (recorded in campaign.json, so `mast replay` works).
+/* out_dir is locked while the call runs (out_dir/mast.lock, as `mast mc` does): a directory
+ * that another process (or another call) is writing is refused with MAST_IO_ERROR, the
+ * message naming the holder's PID. The worker processes die with the calling process.
+ *
+ * Runs a campaign of a scenario file (recorded in campaign.json, so `mast replay` works).
  * @return MAST_OK, MAST_INVALID_ARGUMENT, MAST_INVALID_SCENARIO (diagnostics in errbuf),
  *         MAST_CANCELLED, MAST_IO_ERROR (out_dir not writable, --resume of another campaign),
  *         MAST_ERROR. errbuf as in mast_create_from_json. */

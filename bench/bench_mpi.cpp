@@ -1,0 +1,176 @@
+// The campaign cases of issue 18 (docs/performance.md, "MPI campaigns"), each a `mast`
+// command run as a child process and measured with wait4 (wall time, CPU time of the whole
+// process tree: mpirun, every rank, every worker; the peak RSS of its largest process):
+//   mpi_vega_ssms_1rank / _2ranks   mpirun -n 1 | 2 mast mc vega_ssms --mpi: the throughput ratio
+//   mpi_overhead                    single_separation, mast mc --threads 1 and mpirun -n 2
+//                                   --mpi at two run counts: the CPU per run that MPI adds,
+//                                   from the differences (so start-up costs cancel)
+//   mc_memory_N                     single_separation (no joint window), --threads 2, N runs
+//                                   up to 100,000: the peak RSS of the campaign
+// mast_bench --only campaigns runs these alone (build/bench_campaigns.json).
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+std::string q(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+struct Measured {
+  int status = -1;
+  double wall_s = 0, cpu_s = 0;
+  long max_rss_kb = 0;
+};
+
+// runs a shell command, output discarded; wall, CPU (user + system of it and every process it
+// waited for) and the largest peak RSS among them
+Measured measure(const std::string& cmd) {
+  Measured m;
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string c = cmd + " >/dev/null 2>&1 </dev/null";
+    execl("/bin/sh", "sh", "-c", c.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  auto secs = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  m.cpu_s = secs(ru.ru_utime) + secs(ru.ru_stime);
+  m.max_rss_kb = ru.ru_maxrss;
+  m.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return m;
+}
+
+double load_average() {
+  double l[1] = {0};
+  return getloadavg(l, 1) > 0 ? l[0] : NAN;
+}
+
+ojson figures(const std::string& name, long runs, const Measured& m) {
+  return {{"case", name},
+          {"runs", runs},
+          {"exit_status", m.status},
+          {"wall_s", m.wall_s},
+          {"cpu_s", m.cpu_s},
+          {"runs_per_s", double(runs) / m.wall_s},
+          {"runs_per_cpu_s", double(runs) / m.cpu_s},
+          {"max_rss_kb", m.max_rss_kb},
+          {"load_average_1min_after", load_average()}};
+}
+
+void print(const ojson& c) {
+  std::printf("%-28s %7lld runs  wall %8.2f s  cpu %8.2f s  %9.2f runs/s  %9.2f runs/cpu-s  "
+              "rss %7ld kB  load %.1f%s\n",
+              c["case"].get<std::string>().c_str(), c["runs"].get<long long>(),
+              c["wall_s"].get<double>(), c["cpu_s"].get<double>(), c["runs_per_s"].get<double>(),
+              c["runs_per_cpu_s"].get<double>(), c["max_rss_kb"].get<long>(),
+              c["load_average_1min_after"].get<double>(),
+              c["exit_status"].get<int>() == 0 ? "" : "  FAILED");
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+ojson mast_bench_campaign_cases(bool quick) {
+  ojson out;
+  const fs::path tmp = fs::temp_directory_path() / ("mast_bench_mpi_" + std::to_string(getpid()));
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const std::string mast = q(MAST_CLI_PATH);
+  const std::string vega = q(MAST_SOURCE_DIR "/scenarios/vega_ssms.json");
+  const std::string single = q(MAST_SOURCE_DIR "/scenarios/single_separation.json");
+  // single_separation without its 1 s joint window (cheap runs: the memory case)
+  {
+    nlohmann::json j =
+        nlohmann::json::parse(std::ifstream(MAST_SOURCE_DIR "/scenarios/single_separation.json"));
+    j["simulation"]["step"]["pre_separation_window_s"] = 0.0;
+    std::ofstream(tmp / "single_no_window.json") << j.dump(1);
+  }
+  auto dir = [&](const std::string& n) { return q((tmp / n).string()); };
+  ojson cases = ojson::array();
+  auto add = [&](const ojson& c) {
+    print(c);
+    cases.push_back(c);
+    return c;
+  };
+
+#ifdef MAST_MPIEXEC
+  const std::string mpirun = q(MAST_MPIEXEC) + " --allow-run-as-root --oversubscribe";
+  // throughput of 1 and 2 ranks
+  const long vr = quick ? 6 : 16;
+  const ojson r1 = add(figures("mpi_vega_ssms_1rank", vr,
+                               measure(mpirun + " -n 1 " + mast + " mc " + vega + " --runs " +
+                                       std::to_string(vr) + " --mpi --quiet --out " + dir("v1"))));
+  const ojson r2 = add(figures("mpi_vega_ssms_2ranks", vr,
+                               measure(mpirun + " -n 2 " + mast + " mc " + vega + " --runs " +
+                                       std::to_string(vr) + " --mpi --quiet --out " + dir("v2"))));
+  out["mpi_2rank_over_1rank_throughput"] =
+      r2["runs_per_s"].get<double>() / r1["runs_per_s"].get<double>();
+  out["mpi_2rank_over_1rank_runs_per_cpu_s"] =
+      r2["runs_per_cpu_s"].get<double>() / r1["runs_per_cpu_s"].get<double>();
+
+  // the CPU per run that MPI adds, from two run counts
+  const long n1 = quick ? 100 : 300, n2 = quick ? 500 : 1500;
+  auto plain = [&](long n) {
+    return add(figures("mc_single_separation_" + std::to_string(n), n,
+                       measure(mast + " mc " + single + " --runs " + std::to_string(n) +
+                               " --threads 1 --quiet --out " + dir("p" + std::to_string(n)))));
+  };
+  auto mpi = [&](long n) {
+    return add(figures("mpi_single_separation_" + std::to_string(n), n,
+                       measure(mpirun + " -n 2 " + mast + " mc " + single + " --runs " +
+                               std::to_string(n) + " --mpi --quiet --out " +
+                               dir("m" + std::to_string(n)))));
+  };
+  const ojson p1 = plain(n1), p2 = plain(n2), m1 = mpi(n1), m2 = mpi(n2);
+  const double run_cpu = (p2["cpu_s"].get<double>() - p1["cpu_s"].get<double>()) / double(n2 - n1);
+  const double mpi_cpu = (m2["cpu_s"].get<double>() - m1["cpu_s"].get<double>()) / double(n2 - n1);
+  out["single_separation_cpu_per_run_us"] = run_cpu * 1e6;
+  out["mpi_cpu_per_run_us"] = mpi_cpu * 1e6;
+  out["mpi_overhead_per_run_us"] = (mpi_cpu - run_cpu) * 1e6;
+  out["mpi_overhead_fraction_of_a_run"] = (mpi_cpu - run_cpu) / run_cpu;
+  std::printf("MPI: 2 ranks / 1 rank %.2f (wall), %.2f (runs per CPU-s); overhead per run %.1f us "
+              "= %.2f %% of a single-separation run (%.0f us of CPU)\n",
+              out["mpi_2rank_over_1rank_throughput"].get<double>(),
+              out["mpi_2rank_over_1rank_runs_per_cpu_s"].get<double>(),
+              out["mpi_overhead_per_run_us"].get<double>(),
+              100 * out["mpi_overhead_fraction_of_a_run"].get<double>(), run_cpu * 1e6);
+#else
+  std::printf("MPI cases skipped: this build has no MPI\n");
+#endif
+
+  // memory against the number of runs
+  ojson memory = ojson::array();
+  for (long n : quick ? std::vector<long>{1000, 10000} : std::vector<long>{1000, 10000, 100000}) {
+    const ojson c = add(figures("mc_memory_" + std::to_string(n), n,
+                                measure(mast + " mc " + q((tmp / "single_no_window.json").string()) +
+                                        " --runs " + std::to_string(n) +
+                                        " --threads 2 --quiet --out " + dir("mem" + std::to_string(n)))));
+    memory.push_back(c);
+  }
+  out["memory"] = memory;
+  out["cases"] = cases;
+  fs::remove_all(tmp);
+  return out;
+}

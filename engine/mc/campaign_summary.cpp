@@ -1,0 +1,210 @@
+// mc_summary.json: the statistics of a campaign's runs table (campaign_summary_json).
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "mc/campaign.hpp"
+#include "mc/campaign_files.hpp"
+#include "mc/requirement_stats.hpp"
+#include "mc/sensitivity.hpp"
+#include "mc/statistics.hpp"
+
+namespace mast {
+
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kClaimP = 0.0027;
+constexpr double kConfidence = 0.95;
+constexpr size_t kWorstRuns = 10;
+
+std::int64_t count_status(const RunsTable& t, const std::string& status) {
+  std::int64_t n = 0;
+  for (const auto& r : t.rows) n += r.size() > 2 && r[2] == status;
+  return n;
+}
+
+double parse_double(const std::string& s) {
+  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return std::strtod(s.c_str(), nullptr);
+}
+
+ojson stats_json(const SampleStats& s, bool percentiles) {
+  ojson j;
+  j["n"] = s.n;
+  if (s.n == 0) return j;
+  j["min"] = s.min;
+  if (percentiles) {
+    j["p1"] = s.p1;
+    j["p5"] = s.p5;
+    j["p50"] = s.p50;
+  }
+  j["mean"] = s.mean;
+  j["sigma"] = s.sigma;
+  j["max"] = s.max;
+  return j;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+
+}  // namespace
+
+// all but the message, the end time and the pairs' times and flags (a large campaign's summary
+// does not hold the whole text; the drawn values stay for the sensitivity)
+bool summary_column(const std::string& name) {
+  return name != "message" && name != "t_end_s" && !ends_with(name, ".t_min_surface_s") &&
+         !ends_with(name, ".flags");
+}
+
+std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
+                                  const std::string& dir, const RequirementsSpec* req) {
+  auto col = [&](const std::string& name) -> long {
+    for (size_t i = 0; i < t.header.size(); ++i)
+      if (t.header[i] == name) return static_cast<long>(i);
+    return -1;
+  };
+  const std::int64_t n = static_cast<std::int64_t>(t.rows.size());
+  const std::int64_t failed = count_status(t, "numerical_failure");
+  const std::int64_t evaluated = n - failed;
+  ojson j;
+  j["scenario"] = info.scenario_path;
+  j["scenario_digest"] = info.scenario_digest;
+  j["seed"] = info.seed;
+  // partial: an interrupted campaign (mast mc --resume completes it)
+  j["status"] = n == info.run_end - info.run_begin ? "complete" : "partial";
+  j["runs_planned"] = info.run_end - info.run_begin;
+  std::int64_t first = 0, last = -1, rej_inertia = 0, rej_other = 0;
+  if (n > 0) {
+    first = std::stoll(t.rows.front()[0]);
+    last = std::stoll(t.rows.back()[0]);
+  }
+  const long ci = col("inertia_rejections"), co = col("other_rejections");
+  for (const auto& r : t.rows) {
+    if (ci >= 0) rej_inertia += std::stoll(r[static_cast<size_t>(ci)]);
+    if (co >= 0) rej_other += std::stoll(r[static_cast<size_t>(co)]);
+  }
+  j["runs"] = {{"done", n},
+               {"ok", count_status(t, "ok")},
+               {"stopped_by_collision", count_status(t, "collision")},
+               {"failed", failed},
+               {"first_run", first},
+               {"last_run", last}};
+  j["draw_rejections"] = {{"inertia", rej_inertia}, {"other", rej_other}};
+
+  // collision probability per kind, over the runs that did not fail
+  ojson prob;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> kinds = {
+      {"geometry", {"any_geometry"}},
+      {"constant_spheres", {"any_constant_spheres"}},
+      {"growing_spheres", {"any_growing_spheres"}},
+      {"any_collision", {"any_geometry", "any_constant_spheres", "any_growing_spheres"}}};
+  for (const auto& [kind, cols] : kinds) {
+    std::int64_t k = 0;
+    for (const auto& r : t.rows) {
+      if (r[2] == "numerical_failure") continue;
+      bool hit = false;
+      for (const std::string& c : cols) {
+        const long i = col(c);
+        hit = hit || (i >= 0 && r[static_cast<size_t>(i)] == "1");
+      }
+      k += hit;
+    }
+    const Interval iv = clopper_pearson(k, evaluated, kConfidence);
+    prob[kind] = {{"runs", k},
+                  {"of", evaluated},
+                  {"p", evaluated > 0 ? double(k) / double(evaluated) : 0.0},
+                  {"ci95_lo", iv.lo},
+                  {"ci95_hi", iv.hi}};
+  }
+  j["collision_probability"] = prob;
+  // a close fly-by is a close approach, not a collision
+  j["close_approaches"] = close_approaches_json(t, evaluated);
+  j["claim"] = {{"p_max", kClaimP},
+                {"confidence", kConfidence},
+                {"runs_needed_with_zero_collisions", runs_needed_zero_events(kClaimP, kConfidence)},
+                {"met", evaluated >= runs_needed_zero_events(kClaimP, kConfidence) &&
+                            prob["any_collision"]["runs"].get<std::int64_t>() == 0}};
+
+  // clearance per pair, and the worst runs
+  const std::string min_suffix = ".min_surface_m";
+  std::vector<double> run_min(t.rows.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::string> run_min_pair(t.rows.size());
+  ojson pairs = ojson::array();
+  for (size_t c = 0; c < t.header.size(); ++c) {
+    if (!ends_with(t.header[c], min_suffix)) continue;
+    const std::string pair = t.header[c].substr(0, t.header[c].size() - min_suffix.size());
+    std::vector<double> v;
+    double worst = std::numeric_limits<double>::infinity();
+    std::string worst_run;
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      const double x = parse_double(t.rows[r][c]);
+      if (!std::isfinite(x)) continue;
+      v.push_back(x);
+      if (x < worst) {
+        worst = x;
+        worst_run = t.rows[r][0];
+      }
+      if (x < run_min[r]) {
+        run_min[r] = x;
+        run_min_pair[r] = pair;
+      }
+    }
+    if (v.empty()) continue;
+    ojson p;
+    p["pair"] = pair;
+    p["min_surface_m"] = stats_json(sample_stats(v), true);
+    p["run_of_min"] = std::stoll(worst_run);
+    pairs.push_back(p);
+  }
+  j["clearance"] = pairs;
+
+  ojson seps = ojson::array();
+  const std::string vel_suffix = ".sep_vel_mps";
+  for (size_t c = 0; c < t.header.size(); ++c) {
+    if (!ends_with(t.header[c], vel_suffix)) continue;
+    const std::string body = t.header[c].substr(0, t.header[c].size() - vel_suffix.size());
+    const long ct = col(body + ".tip_off_dps");
+    std::vector<double> v, w;
+    for (const auto& r : t.rows) {
+      const double x = parse_double(r[c]);
+      if (std::isfinite(x)) v.push_back(x);
+      if (ct >= 0) {
+        const double y = parse_double(r[static_cast<size_t>(ct)]);
+        if (std::isfinite(y)) w.push_back(y);
+      }
+    }
+    seps.push_back({{"payload", body},
+                    {"sep_vel_mps", stats_json(sample_stats(v), false)},
+                    {"tip_off_dps", stats_json(sample_stats(w), false)}});
+  }
+  j["separations"] = seps;
+
+  std::vector<size_t> order;
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (std::isfinite(run_min[r])) order.push_back(r);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return run_min[a] < run_min[b]; });
+  ojson worst = ojson::array();
+  for (size_t i = 0; i < order.size() && i < kWorstRuns; ++i) {
+    const auto& r = t.rows[order[i]];
+    worst.push_back({{"run", std::stoll(r[0])},
+                     {"min_surface_m", run_min[order[i]]},
+                     {"pair", run_min_pair[order[i]]},
+                     {"status", r[2]},
+                     {"replay", "mast replay " + dir + " --run " + r[0]}});
+  }
+  j["worst_runs"] = worst;
+  // the requirements over the runs (mc/requirement_stats.hpp)
+  // and which dispersions drive them (mc/sensitivity.hpp)
+  if (req) j["requirements"] = requirements_summary(t, *req, dir);
+  if (req) j["sensitivity"] = sensitivity_summary(t);
+  return j.dump(2) + "\n";
+}
+
+}  // namespace mast

@@ -1,0 +1,150 @@
+// MPI campaigns (mc/campaign_mpi.hpp): `mpirun -n 3 mast mc ... --mpi` writes the runs.csv of
+// `mast mc` with the same seed byte for byte (and the same summary), an MPI campaign killed
+// with SIGKILL resumes (under MPI) to the same bytes, SIGINT to rank 0 stops it as in
+// `mast mc` (exit 130, partial summary) and --resume completes it. Skipped, with a message,
+// when the build has no MPI; then --mpi must say so.
+
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "mc/mc_processes.hpp"
+#include "mc/mc_scenarios.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* kDispersions = R"([
+  {"target": "*", "parameter": "mass_kg", "sigma": 0.03, "relative": true},
+  {"target": "*", "parameter": "t_sep_s", "sigma": 0.5, "truncate_sigma": 3},
+  {"target": "sat_a", "parameter": "f_max_n", "sigma": 0.05, "relative": true}])";
+
+// the summary without the worst runs' replay commands (they name the directory)
+json without_replay(json s) {
+  for (auto& w : s["worst_runs"]) w.erase("replay");
+  return s;
+}
+
+#ifdef MAST_MPIEXEC
+// mpirun -n 3 mast ARGS, as a shell command (the machine has 2 cores: oversubscribed)
+std::string mpirun(const std::string& args) {
+  return mast::test::sh_quote(MAST_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 3 " +
+         mast::test::sh_quote(MAST_CLI_PATH) + " " + args;
+}
+
+int run_shell(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return rc != -1 && WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// starts a shell command in a process group of its own; returns the group's id
+pid_t start_group(const std::string& cmd) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  if (pid > 0) setpgid(pid, pid);
+  return pid;
+}
+
+// the PID of rank 0: the mast process of the group whose lock file names it
+pid_t lock_holder(const fs::path& dir) {
+  const std::string text = mast::test::read_text(dir / "mast.lock");
+  return static_cast<pid_t>(std::atol(text.c_str()));
+}
+#endif
+
+}  // namespace
+
+TEST_CASE("MPI campaign: the runs.csv of mast mc, resume after SIGKILL, SIGINT to rank 0") {
+  const fs::path root = mast::test::fresh_dir("mc/mpi");
+  const fs::path scenario = root / "scenario.json";
+  mast::test::write_text(scenario, mast::test::small_campaign_scenario_json(kDispersions, 40.0));
+  const std::string sc = mast::test::sh_quote(scenario.string());
+#ifndef MAST_MPIEXEC
+  MESSAGE("skipped: this build has no MPI (CMake did not find Open MPI: make deps installs "
+          "libopenmpi-dev and openmpi-bin); checking that --mpi says so");
+  const mast::test::CliResult r =
+      mast::test::run_mast("mc " + sc + " --runs 3 --mpi --out " +
+                               mast::test::sh_quote((root / "no_mpi").string()), root);
+  CHECK(r.status == 2);
+  CHECK_MESSAGE(r.err.find("has no MPI") != std::string::npos, r.err);
+#else
+  const auto dir = [&](const char* name) { return mast::test::sh_quote((root / name).string()); };
+  const std::string common = "mc " + sc + " --runs 60 --seed 8 --quiet";
+  REQUIRE(mast::test::mast_exit_status(common + " --threads 2 --out " + dir("ref")) == 0);
+  const std::string ref = mast::test::read_text(root / "ref" / "runs.csv");
+  const json ref_summary = json::parse(mast::test::read_text(root / "ref" / "mc_summary.json"));
+
+  // 3 ranks: rank 0 and two workers
+  const std::string log = mast::test::sh_quote((root / "mpi.log").string());
+  CHECK(run_shell(mpirun(common + " --mpi --out " + dir("mpi")) + " >" + log + " 2>&1") == 0);
+  MESSAGE(mast::test::read_text(root / "mpi.log"));
+  CHECK(mast::test::read_text(root / "mpi" / "runs.csv") == ref);
+  CHECK(without_replay(json::parse(mast::test::read_text(root / "mpi" / "mc_summary.json"))) ==
+        without_replay(ref_summary));
+  CHECK(!fs::exists(root / "mpi" / "mast.lock"));  // released at the end
+  // --threads has no meaning under --mpi
+  CHECK(mast::test::mast_exit_status(common + " --mpi --threads 2 --out " + dir("bad")) == 64);
+
+  // a longer campaign killed with SIGKILL (mpirun and every rank), then resumed under MPI
+  const std::string longer = "mc " + sc + " --runs 400 --seed 8 --quiet";
+  REQUIRE(mast::test::mast_exit_status(longer + " --threads 2 --out " + dir("long_ref")) == 0);
+  const std::string long_ref = mast::test::read_text(root / "long_ref" / "runs.csv");
+  {
+    const pid_t g = start_group(mpirun(longer + " --mpi --out " + dir("killed")) + " >" +
+                                mast::test::sh_quote((root / "killed.log").string()) + " 2>&1");
+    REQUIRE(g > 0);
+    const std::size_t seen = mast::test::wait_for_lines(root / "killed" / "runs.csv", 30);
+    CHECK(seen >= 30);
+    kill(-g, SIGKILL);
+    int status = 0;
+    waitpid(g, &status, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    for (pid_t p : mast::test::live_processes_of_group(g)) kill(p, SIGKILL);
+    const std::size_t rows = mast::test::lines_in(root / "killed" / "runs.csv");
+    MESSAGE("killed with " << rows << " of 401 lines");
+    CHECK(rows < 401);
+    CHECK(long_ref.compare(0, mast::test::read_text(root / "killed" / "runs.csv").size(),
+                           mast::test::read_text(root / "killed" / "runs.csv")) == 0);
+    CHECK(run_shell(mpirun(longer + " --mpi --resume --out " + dir("killed")) + " >/dev/null 2>&1") == 0);
+    CHECK(mast::test::read_text(root / "killed" / "runs.csv") == long_ref);
+  }
+
+  // SIGINT to rank 0: the runs in progress finish, exit 130, a partial summary; resume
+  {
+    const pid_t g = start_group(mpirun(longer + " --mpi --out " + dir("int")) + " >" +
+                                mast::test::sh_quote((root / "int.log").string()) + " 2>&1");
+    REQUIRE(g > 0);
+    CHECK(mast::test::wait_for_lines(root / "int" / "runs.csv", 30) >= 30);
+    const pid_t rank0 = lock_holder(root / "int");
+    REQUIRE(rank0 > 0);
+    kill(rank0, SIGINT);
+    int status = 0;
+    waitpid(g, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    const std::string out = mast::test::read_text(root / "int.log");
+    CHECK_MESSAGE(out.find("interrupted with") != std::string::npos, out);
+    const std::string cut = mast::test::read_text(root / "int" / "runs.csv");
+    CHECK(mast::test::lines_in(root / "int" / "runs.csv") < 401);
+    CHECK(long_ref.compare(0, cut.size(), cut) == 0);
+    const json partial = json::parse(mast::test::read_text(root / "int" / "mc_summary.json"));
+    CHECK(partial["status"] == "partial");
+    CHECK(mast::test::mast_exit_status(longer + " --resume --threads 2 --out " + dir("int")) == 0);
+    CHECK(mast::test::read_text(root / "int" / "runs.csv") == long_ref);
+  }
+#endif
+}
