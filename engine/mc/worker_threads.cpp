@@ -1,8 +1,10 @@
 // A campaign's worker threads: each owns a RunSimulator (one Simulation, one ODE world, ODE's
 // per-thread data allocated in the thread); rows are handed to the calling thread, which
-// delivers them.
+// delivers them. A thread takes the next run index only while it is fewer than a window of
+// runs ahead of the rows delivered, so the rows waiting stay bounded whatever the writer's
+// speed, and a stop or a cancel leaves at most that window of runs behind it.
 
-#include <atomic>
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -17,25 +19,33 @@
 namespace mast {
 
 void run_worker_threads(const WorkerJob& job, const RowSink& sink) {
-  std::atomic<std::int64_t> next{job.start};
-  // set by the calling thread only (a stop request, a cancel, an error): no run starts after it
-  std::atomic<bool> halt{false};
+  const int n = std::max(1, job.workers);
+  const std::int64_t window = 4 * static_cast<std::int64_t>(n);
   std::mutex m;
-  std::condition_variable cv;
-  std::deque<std::pair<std::int64_t, std::string>> rows;  // guarded by m
-  std::exception_ptr error;                                // guarded by m
-  int finished = 0;                                        // guarded by m
+  std::condition_variable rows_ready, room;
+  // all guarded by m
+  std::int64_t next = job.start;      // the next run to take
+  std::int64_t delivered = 0;         // rows handed to the sink
+  bool halt = false;                  // no run starts after it (stop, cancel, error)
+  std::deque<std::pair<std::int64_t, std::string>> rows;
+  std::exception_ptr error;
+  int finished = 0;
 
   auto work = [&] {
     try {
       RunSimulator runner(*job.layout);
-      while (!halt.load()) {
-        const std::int64_t i = next.fetch_add(1);
-        if (i >= job.end) break;
+      for (;;) {
+        std::int64_t i;
+        {
+          std::unique_lock<std::mutex> lock(m);
+          room.wait(lock, [&] { return halt || next < job.start + delivered + window; });
+          if (halt || next >= job.end) break;
+          i = next++;
+        }
         std::string line = runner.run(*job.scenario, job.seed, i).line;
         const std::lock_guard<std::mutex> g(m);
         rows.emplace_back(i, std::move(line));
-        cv.notify_one();
+        rows_ready.notify_one();
       }
     } catch (...) {
       const std::lock_guard<std::mutex> g(m);
@@ -43,21 +53,24 @@ void run_worker_threads(const WorkerJob& job, const RowSink& sink) {
     }
     const std::lock_guard<std::mutex> g(m);
     ++finished;
-    cv.notify_one();
+    rows_ready.notify_one();
   };
-  const int n = std::max(1, job.workers);
   std::vector<std::thread> threads;
   threads.reserve(static_cast<size_t>(n));
   for (int t = 0; t < n; ++t) threads.emplace_back(work);
 
   bool cancelled = false;
   std::exception_ptr sink_error;
+  auto stop_all = [&] {
+    halt = true;
+    room.notify_all();
+  };
   std::unique_lock<std::mutex> lock(m);
   for (;;) {
-    // a stop request is looked at every 50 ms (it is set by a signal handler)
-    cv.wait_for(lock, std::chrono::milliseconds(50),
-                [&] { return !rows.empty() || finished == n; });
-    if (stop_requested(job.stop) || error) halt.store(true);
+    // a stop request is also looked at every 50 ms (a signal handler sets it)
+    rows_ready.wait_for(lock, std::chrono::milliseconds(50),
+                        [&] { return !rows.empty() || finished == n; });
+    if (stop_requested(job.stop) || error) stop_all();
     while (!rows.empty()) {
       auto [run, line] = std::move(rows.front());
       rows.pop_front();
@@ -69,7 +82,9 @@ void run_worker_threads(const WorkerJob& job, const RowSink& sink) {
         sink_error = std::current_exception();
       }
       lock.lock();
-      if (cancelled || sink_error) halt.store(true);
+      ++delivered;
+      room.notify_all();
+      if (cancelled || sink_error || stop_requested(job.stop)) stop_all();
     }
     if (finished == n && rows.empty()) break;
   }
