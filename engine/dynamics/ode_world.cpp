@@ -1,9 +1,12 @@
 #include "dynamics/ode_world.hpp"
 
+#include <ode/ode.h>
+
 #include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
+#include <vector>
 
 #include "core/errors.hpp"
 
@@ -18,7 +21,9 @@ constexpr double kErp = 0.2;  // ODE's default error reduction
   std::vsnprintf(buf, sizeof buf, msg, ap);
   throw OdeError("ODE error " + std::to_string(errnum) + ": " + buf);
 }
-void ode_error_handler(int errnum, const char* msg, va_list ap) { throw_ode(errnum, msg, ap); }
+void ode_error_handler(int errnum, const char* msg, va_list ap) {
+  throw_ode(errnum, msg, ap);
+}
 void ode_message_handler(int, const char*, va_list) {}
 
 }  // namespace
@@ -38,42 +43,71 @@ void ensure_ode_ready_for_this_thread() {
   }
 }
 
-OdeWorld::OdeWorld() {
+struct OdeWorld::Impl {
+  dWorldID world = nullptr;
+  // each world steps with its own (self-threaded) threading implementation: ODE's default one
+  // is shared by all worlds and is not safe when two worlds step on two threads at once
+  dThreadingImplementationID threading = nullptr;
+  // what the world holds, in creation order (so that clear() leaves nothing behind)
+  std::vector<dBodyID> bodies;
+  std::vector<dJointID> joints;
+  // handle -> ODE object (nullptr once removed); a joint's feedback lives with it
+  struct Joint {
+    dJointID id = nullptr;
+    dJointFeedback feedback{};
+  };
+  std::vector<dBodyID> body_slots;
+  std::vector<std::unique_ptr<Joint>> joint_slots;
+
+  dBodyID body(OdeBody b) const { return body_slots.at(static_cast<size_t>(b)); }
+  OdeJoint add_joint(dJointID j) {
+    joints.push_back(j);
+    auto slot = std::make_unique<Joint>();
+    slot->id = j;
+    dJointSetFeedback(j, &slot->feedback);
+    joint_slots.push_back(std::move(slot));
+    return static_cast<OdeJoint>(joint_slots.size() - 1);
+  }
+};
+
+OdeWorld::OdeWorld() : impl_(std::make_unique<Impl>()) {
   ensure_ode_ready_for_this_thread();
-  world_ = dWorldCreate();
-  threading_ = dThreadingAllocateSelfThreadedImplementation();
-  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
-                                       threading_);
-  dWorldSetGravity(world_, 0, 0, 0);
+  impl_->world = dWorldCreate();
+  impl_->threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(
+      impl_->world, dThreadingImplementationGetFunctions(impl_->threading), impl_->threading);
+  dWorldSetGravity(impl_->world, 0, 0, 0);
   // no damping or auto-disable: everything physical is explicit
-  dWorldSetAutoDisableFlag(world_, 0);
-  dWorldSetLinearDamping(world_, 0);
-  dWorldSetAngularDamping(world_, 0);
+  dWorldSetAutoDisableFlag(impl_->world, 0);
+  dWorldSetLinearDamping(impl_->world, 0);
+  dWorldSetAngularDamping(impl_->world, 0);
 }
 
 OdeWorld::~OdeWorld() {
-  if (world_) {
+  if (impl_->world) {
     // dWorldDestroy destroys the bodies and joints still in it
-    dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
-    dWorldDestroy(world_);
+    dWorldSetStepThreadingImplementation(impl_->world, nullptr, nullptr);
+    dWorldDestroy(impl_->world);
   }
-  if (threading_) dThreadingFreeImplementation(threading_);
+  if (impl_->threading) dThreadingFreeImplementation(impl_->threading);
 }
 
-dBodyID OdeWorld::add_body(const RigidState& s, const InertialParams& ip) {
-  dBodyID b = dBodyCreate(world_);
+OdeBody OdeWorld::add_body(const RigidState& s, const InertialParams& ip) {
+  dBodyID b = dBodyCreate(impl_->world);
   dMass m;
   const Mat3& i = ip.inertia_kgm2;
-  dMassSetParameters(&m, ip.mass_kg, 0, 0, 0, i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2),
-                     i(1, 2));
+  dMassSetParameters(&m, ip.mass_kg, 0, 0, 0, i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2));
   dBodySetMass(b, &m);
-  set_body_state(b, s);
+  impl_->bodies.push_back(b);
+  impl_->body_slots.push_back(b);
+  const OdeBody handle = static_cast<OdeBody>(impl_->body_slots.size() - 1);
+  set_body_state(handle, s);
   dBodySetGyroscopicMode(b, 1);
-  bodies_.push_back(b);
-  return b;
+  return handle;
 }
 
-void OdeWorld::set_body_state(dBodyID b, const RigidState& s) {
+void OdeWorld::set_body_state(OdeBody handle, const RigidState& s) {
+  dBodyID b = impl_->body(handle);
   dBodySetPosition(b, s.pos_m.x(), s.pos_m.y(), s.pos_m.z());
   dBodySetLinearVel(b, s.vel_mps.x(), s.vel_mps.y(), s.vel_mps.z());
   const Quat& q = s.quat_body_to_eci;
@@ -84,7 +118,8 @@ void OdeWorld::set_body_state(dBodyID b, const RigidState& s) {
   dBodySetAngularVel(b, w.x(), w.y(), w.z());
 }
 
-RigidState OdeWorld::read_body(dBodyID b) {
+RigidState OdeWorld::read_body(OdeBody handle) const {
+  dBodyID b = impl_->body(handle);
   RigidState s;
   const dReal* p = dBodyGetPosition(b);
   const dReal* v = dBodyGetLinearVel(b);
@@ -97,49 +132,92 @@ RigidState OdeWorld::read_body(dBodyID b) {
   return s;
 }
 
-void OdeWorld::remove_body(dBodyID b) {
-  dBodyDestroy(b);
-  bodies_.erase(std::find(bodies_.begin(), bodies_.end(), b));
+void OdeWorld::set_velocity(OdeBody handle, const Vec3& v, const Vec3& w) {
+  dBodyID b = impl_->body(handle);
+  dBodySetLinearVel(b, v.x(), v.y(), v.z());
+  dBodySetAngularVel(b, w.x(), w.y(), w.z());
 }
 
-dJointID OdeWorld::add_fixed_joint(dBodyID a, dBodyID b, dJointFeedback* feedback) {
-  dJointID j = dJointCreateFixed(world_, nullptr);
-  joints_.push_back(j);
-  dJointAttach(j, a, b);
+void OdeWorld::set_angular_velocity(OdeBody handle, const Vec3& w) {
+  dBodySetAngularVel(impl_->body(handle), w.x(), w.y(), w.z());
+}
+
+void OdeWorld::set_kinematic(OdeBody handle) {
+  dBodySetKinematic(impl_->body(handle));
+}
+
+void OdeWorld::add_force(OdeBody handle, const Vec3& f) {
+  dBodyAddForce(impl_->body(handle), f.x(), f.y(), f.z());
+}
+
+void OdeWorld::add_torque(OdeBody handle, const Vec3& t) {
+  dBodyAddTorque(impl_->body(handle), t.x(), t.y(), t.z());
+}
+
+void OdeWorld::add_force_at(OdeBody handle, const Vec3& f, const Vec3& p) {
+  dBodyAddForceAtPos(impl_->body(handle), f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
+}
+
+void OdeWorld::remove_body(OdeBody handle) {
+  dBodyID b = impl_->body(handle);
+  dBodyDestroy(b);
+  impl_->bodies.erase(std::find(impl_->bodies.begin(), impl_->bodies.end(), b));
+  impl_->body_slots[static_cast<size_t>(handle)] = nullptr;
+}
+
+OdeJoint OdeWorld::add_fixed_joint(OdeBody a, OdeBody b) {
+  dJointID j = dJointCreateFixed(impl_->world, nullptr);
+  const OdeJoint handle = impl_->add_joint(j);
+  dJointAttach(j, impl_->body(a), impl_->body(b));
   dJointSetFixed(j);
   // a fixed joint keeps its own ERP for its position rows, copied from the world's at
   // creation, i.e. from whatever the last (scaled) step set: give it the nominal value, so
   // that a joint does not depend on the step before it (nor a run on the run before it)
   dJointSetFixedParam(j, dParamERP, kErp);
-  dJointSetFeedback(j, feedback);
-  return j;
+  return handle;
 }
 
-dJointID OdeWorld::add_slider_joint(dBodyID a, dBodyID b, const Vec3& axis,
-                                    dJointFeedback* feedback) {
-  dJointID j = dJointCreateSlider(world_, nullptr);
-  joints_.push_back(j);
-  dJointAttach(j, a, b);
+OdeJoint OdeWorld::add_slider_joint(OdeBody a, OdeBody b, const Vec3& axis) {
+  dJointID j = dJointCreateSlider(impl_->world, nullptr);
+  const OdeJoint handle = impl_->add_joint(j);
+  dJointAttach(j, impl_->body(a), impl_->body(b));
   dJointSetSliderAxis(j, axis.x(), axis.y(), axis.z());
-  dJointSetFeedback(j, feedback);
-  return j;
+  return handle;
 }
 
-void OdeWorld::remove_joint(dJointID j) {
-  dJointDestroy(j);
-  joints_.erase(std::find(joints_.begin(), joints_.end(), j));
+JointFeedback OdeWorld::feedback(OdeJoint handle) const {
+  const dJointFeedback& fb = impl_->joint_slots.at(static_cast<size_t>(handle))->feedback;
+  JointFeedback out;
+  out.force1_n = Vec3(fb.f1[0], fb.f1[1], fb.f1[2]);
+  out.torque1_nm = Vec3(fb.t1[0], fb.t1[1], fb.t1[2]);
+  out.force2_n = Vec3(fb.f2[0], fb.f2[1], fb.f2[2]);
+  out.torque2_nm = Vec3(fb.t2[0], fb.t2[1], fb.t2[2]);
+  return out;
+}
+
+void OdeWorld::remove_joint(OdeJoint handle) {
+  auto& slot = impl_->joint_slots.at(static_cast<size_t>(handle));
+  dJointDestroy(slot->id);
+  impl_->joints.erase(std::find(impl_->joints.begin(), impl_->joints.end(), slot->id));
+  slot.reset();
 }
 
 void OdeWorld::clear() {
-  for (dJointID j : joints_) dJointDestroy(j);
-  joints_.clear();
-  for (dBodyID b : bodies_) dBodyDestroy(b);
-  bodies_.clear();
+  for (dJointID j : impl_->joints) dJointDestroy(j);
+  impl_->joints.clear();
+  for (dBodyID b : impl_->bodies) dBodyDestroy(b);
+  impl_->bodies.clear();
+  impl_->body_slots.clear();
+  impl_->joint_slots.clear();
+}
+
+int OdeWorld::body_count() const {
+  return static_cast<int>(impl_->bodies.size());
 }
 
 void OdeWorld::step(double dt_s, double nominal_dt_s) {
-  dWorldSetERP(world_, kErp * std::min(1.0, dt_s / nominal_dt_s));
-  dWorldStep(world_, dt_s);
+  dWorldSetERP(impl_->world, kErp * std::min(1.0, dt_s / nominal_dt_s));
+  dWorldStep(impl_->world, dt_s);
 }
 
 }  // namespace mast

@@ -2,15 +2,32 @@
 // The ODE world: hosts bodies while they are constrained (fixed joints, rails, actuators).
 // Free bodies live in the free-flight propagator; the hand-over functions below move a body's
 // state in and out of ODE exactly (positions relative to the reference orbit point).
+//
+// This wrapper is the only part of the engine that sees ODE's headers: bodies and joints are
+// named by small integer handles (OdeBody, OdeJoint), so that a simulation's state is plain,
+// copyable data.
 
-#include <ode/ode.h>
-
-#include <vector>
+#include <memory>
 
 #include "dynamics/free_flight.hpp"
 #include "dynamics/rigid_state.hpp"
 
 namespace mast {
+
+/// Handle of a body in an OdeWorld; negative for none.
+using OdeBody = int;
+/// Handle of a joint in an OdeWorld; negative for none.
+using OdeJoint = int;
+constexpr int kNoOde = -1;
+
+/// What a joint applied over the last step (ODE's feedback), world axes: force (N) and torque
+/// about the body's CoG (N m) on the first body and on the second.
+struct JointFeedback {
+  Vec3 force1_n = Vec3::Zero();
+  Vec3 torque1_nm = Vec3::Zero();
+  Vec3 force2_n = Vec3::Zero();
+  Vec3 torque2_nm = Vec3::Zero();
+};
 
 /// Initialises ODE once per process and once per thread (dAllocateODEDataForThread), and
 /// installs error handlers that throw OdeError instead of calling exit(). Safe to call often.
@@ -26,40 +43,47 @@ class OdeWorld {
   OdeWorld& operator=(const OdeWorld&) = delete;
 
   /// Creates an ODE body with a rigid state and mass properties (inertia about the CoG).
-  dBodyID add_body(const RigidState& s, const InertialParams& ip);
+  OdeBody add_body(const RigidState& s, const InertialParams& ip);
   /// Sets a body's position, velocity, orientation and rates from a rigid state.
-  static void set_body_state(dBodyID b, const RigidState& s);
+  void set_body_state(OdeBody b, const RigidState& s);
   /// Reads a body's state back in MAST's conventions.
-  static RigidState read_body(dBodyID b);
+  RigidState read_body(OdeBody b) const;
+  /// Sets a body's velocities: linear (m/s) and angular (rad/s), world axes.
+  void set_velocity(OdeBody b, const Vec3& vel_mps, const Vec3& rate_world_radps);
+  /// Sets a body's angular velocity, world axes, rad/s.
+  void set_angular_velocity(OdeBody b, const Vec3& rate_world_radps);
+  /// Makes a body kinematic: joints and forces do not move it, it moves with its velocities.
+  void set_kinematic(OdeBody b);
+  /// Loads for the next step (they add up; ODE clears them after a step): a force through the
+  /// CoG (N), a torque (N m), a force at a world point (m), all world axes.
+  void add_force(OdeBody b, const Vec3& force_n);
+  void add_torque(OdeBody b, const Vec3& torque_nm);
+  void add_force_at(OdeBody b, const Vec3& force_n, const Vec3& point_m);
   /// Destroys a body (its joints must have been removed first).
-  void remove_body(dBodyID b);
-  /// A fixed joint between a and b at their present relative pose, with its feedback.
-  dJointID add_fixed_joint(dBodyID a, dBodyID b, dJointFeedback* feedback);
-  /// A slider joint between a and b along axis (world axes), with its feedback.
-  dJointID add_slider_joint(dBodyID a, dBodyID b, const Vec3& axis, dJointFeedback* feedback);
+  void remove_body(OdeBody b);
+  /// A fixed joint between a and b at their present relative pose.
+  OdeJoint add_fixed_joint(OdeBody a, OdeBody b);
+  /// A slider joint between a and b along axis (world axes).
+  OdeJoint add_slider_joint(OdeBody a, OdeBody b, const Vec3& axis);
+  /// What a joint applied over the last step.
+  JointFeedback feedback(OdeJoint j) const;
   /// Destroys a joint made by add_*_joint.
-  void remove_joint(dJointID j);
+  void remove_joint(OdeJoint j);
   /// Destroys every joint and body: the world is as created (for reuse by the next run; a
   /// run's result does not depend on what the world held before, test "a reused world").
   void clear();
   /// Number of bodies in the world.
-  int body_count() const { return static_cast<int>(bodies_.size()); }
+  int body_count() const;
   /// Advances the world by dt_s with dWorldStep (deterministic; QuickStep is not used).
   /// The joints' error reduction is scaled by dt_s / nominal_dt_s (at most 1), so that a step
   /// shorter than the nominal one does not correct joint drift with a large velocity (ODE
   /// applies the world's ERP to a fixed joint's orientation rows; its position rows keep the
   /// nominal 0.2 set at its creation).
   void step(double dt_s, double nominal_dt_s);
-  dWorldID id() const { return world_; }
 
  private:
-  dWorldID world_ = nullptr;
-  // each world steps with its own (self-threaded) threading implementation: ODE's default one
-  // is shared by all worlds and is not safe when two worlds step on two threads at once
-  dThreadingImplementationID threading_ = nullptr;
-  // what the world holds, in creation order (so that clear() leaves nothing behind)
-  std::vector<dBodyID> bodies_;
-  std::vector<dJointID> joints_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mast

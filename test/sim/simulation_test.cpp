@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/frames.hpp"
@@ -244,6 +245,40 @@ TEST_CASE("a run depends only on its scenario: reset reproduces it bit for bit")
     CHECK(a.body_state_eci(i).pos_eci_m == first[i].pos_eci_m);
     CHECK(b.body_state_eci(i).pos_eci_m == first[i].pos_eci_m);
     CHECK(b.body_state_eci(i).quat_body_to_eci.coeffs() == first[i].quat_body_to_eci.coeffs());
+  }
+}
+
+TEST_CASE("saving a run's state is a copy of its data: a restored run continues bit for bit") {
+  auto sc = single_body_scenario(table4_elements(), GravityModel::kJ3, 500.0);
+  sc->upper_stage.initial_rate_body_radps = Vec3(5, 0.1, 0.2) * kDegToRad;
+  sc->payloads.push_back(attached_payload("p", Vec3(0.3, 0.0, 1.8), 100.0));
+  sc->payloads.push_back(free_payload("f", Vec3(1, 2, 3), Vec3(0.1, 0, 0)));
+  Simulation sim(sc);
+  const SimData at_start = sim.data();
+  sim.advance_to(99.5);
+  // the payload is in its window on its joint, in ODE: the world is not part of the data
+  REQUIRE(sim.body_in_ode(1));
+  CHECK_THROWS_AS(sim.restore(at_start), std::logic_error);
+  sim.advance_to(300.0);
+  REQUIRE(sim.payload_phase(1) == PayloadPhase::kFree);
+  REQUIRE(!sim.body_in_ode(0));
+  const SimData saved = sim.data();
+  sim.run_to_end();
+  std::vector<BodyStateEci> first;
+  for (int i = 0; i < sim.body_count(); ++i) first.push_back(sim.body_state_eci(i));
+  const std::int64_t steps = sim.steps_taken();
+  const size_t events = sim.events().size();
+  sim.restore(saved);
+  CHECK(sim.time_s() == 300.0);
+  CHECK(sim.steps_taken() < steps);
+  sim.run_to_end();
+  CHECK(sim.steps_taken() == steps);
+  CHECK(sim.events().size() == events);
+  for (int i = 0; i < sim.body_count(); ++i) {
+    CHECK(sim.body_state_eci(i).pos_eci_m == first[i].pos_eci_m);
+    CHECK(sim.body_state_eci(i).vel_eci_mps == first[i].vel_eci_mps);
+    CHECK(sim.body_state_eci(i).quat_body_to_eci.coeffs() == first[i].quat_body_to_eci.coeffs());
+    CHECK(sim.body_state_eci(i).rate_body_radps == first[i].rate_body_radps);
   }
 }
 

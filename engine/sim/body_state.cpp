@@ -1,0 +1,133 @@
+#include "sim/body_state.hpp"
+
+#include <sstream>
+
+namespace mast {
+
+const char* payload_phase_name(PayloadPhase p) {
+  switch (p) {
+    case PayloadPhase::kComposite:
+      return "composite";
+    case PayloadPhase::kJointed:
+      return "jointed";
+    case PayloadPhase::kReleased:
+      return "released";
+    case PayloadPhase::kFree:
+      return "free";
+  }
+  return "unknown";
+}
+
+const std::string& body_name(const Scenario& sc, int i) {
+  return i == 0 ? sc.upper_stage.name : sc.payloads[static_cast<size_t>(i - 1)].name;
+}
+
+int body_index(const Scenario& sc, const std::string& name) {
+  const int n = 1 + static_cast<int>(sc.payloads.size());
+  for (int i = 0; i < n; ++i)
+    if (body_name(sc, i) == name) return i;
+  return -1;
+}
+
+void recompute_group_mass(const SimData& d, Group& g) {
+  std::vector<MassProperties> parts;
+  parts.reserve(g.members.size());
+  for (int b : g.members)
+    parts.push_back(transform_mass_properties(d.bodies[b].own_mass, d.bodies[b].in_group));
+  g.mass = combine_mass_properties(parts);
+  g.inertial = make_inertial_params(g.mass);
+}
+
+Vec3 world_point(const Group& g, const Vec3& p) {
+  return g.state.pos_m + g.state.quat_body_to_eci * (p - g.mass.cog_body_m);
+}
+
+Vec3 world_point_velocity(const Group& g, const Vec3& p) {
+  const Vec3 arm = g.state.quat_body_to_eci * (p - g.mass.cog_body_m);
+  return g.state.vel_mps + (g.state.quat_body_to_eci * g.state.rate_body_radps).cross(arm);
+}
+
+RigidState body_state_from(const SimData& d, int b, const RigidState& gs) {
+  const BodySlot& slot = d.bodies[b];
+  const Group& g = d.groups[slot.group];
+  const Vec3 cog_in_group =
+      slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;
+  const Vec3 arm = gs.quat_body_to_eci * (cog_in_group - g.mass.cog_body_m);
+  RigidState s;
+  s.pos_m = gs.pos_m + arm;
+  s.vel_mps = gs.vel_mps + (gs.quat_body_to_eci * gs.rate_body_radps).cross(arm);
+  s.quat_body_to_eci = gs.quat_body_to_eci * slot.in_group.quat_child_to_parent;
+  s.rate_body_radps = slot.in_group.quat_child_to_parent.conjugate() * gs.rate_body_radps;
+  return s;
+}
+
+RigidState body_state_relative(const SimData& d, int b) {
+  return body_state_from(d, b, d.groups[d.bodies[b].group].state);
+}
+
+BodyStateEci body_state_eci(const SimData& d, int b) {
+  const RigidState r = body_state_relative(d, b);
+  const CartesianState ref = d.ref.state();
+  return {ref.pos_m + r.pos_m, ref.vel_mps + r.vel_mps, r.quat_body_to_eci, r.rate_body_radps};
+}
+
+Vec3 body_point_eci(const SimData& d, int b, const Vec3& p) {
+  const BodySlot& slot = d.bodies[b];
+  const Group& g = d.groups[slot.group];
+  const Vec3 in_group = slot.in_group.pos_m + slot.in_group.quat_child_to_parent * p;
+  return d.ref.state().pos_m + world_point(g, in_group);
+}
+
+BodyKinematics body_kinematics(const SimData& d, int b, const RigidState& gs) {
+  const RigidState s = body_state_from(d, b, gs);
+  BodyKinematics k;
+  k.cog_m = s.pos_m;
+  k.vel_mps = s.vel_mps;
+  k.quat = s.quat_body_to_eci;
+  k.origin_m = s.pos_m - s.quat_body_to_eci * d.bodies[b].own_mass.cog_body_m;
+  k.rate_eci_radps = s.quat_body_to_eci * s.rate_body_radps;
+  k.free = b != 0 && d.payloads[b].phase == PayloadPhase::kFree;
+  k.t_free_s = b == 0 ? 0.0 : d.payloads[b].result.t_free_s;
+  return k;
+}
+
+PayloadPhase payload_phase(const SimData& d, int b) {
+  return b == 0 ? PayloadPhase::kFree : d.payloads[b].phase;
+}
+
+Momentum total_momentum(const SimData& d) {
+  Momentum m;
+  for (const Group& g : d.groups) {
+    if (g.members.empty()) continue;
+    const Vec3 p = g.mass.mass_kg * g.state.vel_mps;
+    m.linear_kgmps += p;
+    m.angular_kgm2ps +=
+        g.state.pos_m.cross(p) + spin_angular_momentum_eci(g.state, g.inertial.inertia_kgm2);
+  }
+  return m;
+}
+
+const RigidState& control_state(const SimModel& m, const SimData& d) {
+  return m.options.brute_force ? d.stack.state : d.groups[0].state;
+}
+
+const InertialParams& control_inertial(const SimModel& m, const SimData& d) {
+  return m.options.brute_force ? d.stack.inertial : d.groups[0].inertial;
+}
+
+void schedule_action(SimData& d, double t_s, ActionKind kind, int body, int index) {
+  d.actions.insert({t_s, d.action_seq++, kind, body, index});
+}
+
+void add_event(const SimModel& m, SimData& d, EventKind kind, int b, const std::string& detail) {
+  d.events.push_back({d.t_s, kind, body_name(m.scenario, b), body_name(m.scenario, 0), detail});
+}
+
+std::string event_number(double v, int precision) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+}  // namespace mast

@@ -1,0 +1,52 @@
+#pragma once
+// Where the bodies of a run are: the queries every stage shares, over (model, data). A body's
+// state follows from its group's (sim_data.hpp); nothing here changes the run.
+
+#include <string>
+
+#include "sim/sim_data.hpp"
+#include "sim/sim_model.hpp"
+
+namespace mast {
+
+/// A body's name: index 0 is the upper stage, then the payloads in scenario order.
+const std::string& body_name(const Scenario& sc, int body);
+/// Index of a body by name, or -1.
+int body_index(const Scenario& sc, const std::string& name);
+
+/// Mass properties of a group from its members' (in the group frame).
+void recompute_group_mass(const SimData& d, Group& g);
+
+/// Position and velocity (relative frame) of a point fixed in a group, given in the group
+/// frame, m and m/s.
+Vec3 world_point(const Group& g, const Vec3& point_group_m);
+Vec3 world_point_velocity(const Group& g, const Vec3& point_group_m);
+
+/// A body's CoG state when its group is in group_state (relative frame).
+RigidState body_state_from(const SimData& d, int body, const RigidState& group_state);
+/// A body's CoG state now, relative frame.
+RigidState body_state_relative(const SimData& d, int body);
+/// A body's CoG state now, ECI.
+BodyStateEci body_state_eci(const SimData& d, int body);
+/// ECI position of a point fixed in a body, given in that body's frame, m.
+Vec3 body_point_eci(const SimData& d, int body, const Vec3& point_body_m);
+/// What the clearance checks see of a body when its group is in group_state.
+BodyKinematics body_kinematics(const SimData& d, int body, const RigidState& group_state);
+/// Separation phase of a body (kFree for the upper stage and free fliers).
+PayloadPhase payload_phase(const SimData& d, int body);
+/// Total linear and angular momentum of all bodies about the reference point.
+Momentum total_momentum(const SimData& d);
+
+/// The rigid body the AOCS controls and thrust, drag and dv act on: the upper composite
+/// (group 0), or in brute force the stack.
+const RigidState& control_state(const SimModel& m, const SimData& d);
+const InertialParams& control_inertial(const SimModel& m, const SimData& d);
+
+/// Puts an action on the calendar.
+void schedule_action(SimData& d, double t_s, ActionKind kind, int body, int index = 0);
+/// Records an event about a body now (the other body is the upper stage).
+void add_event(const SimModel& m, SimData& d, EventKind kind, int body, const std::string& detail);
+/// A number as the event texts write it (6 significant digits unless told).
+std::string event_number(double v, int precision = 6);
+
+}  // namespace mast

@@ -1,0 +1,43 @@
+// The schedule stage: where the step starting now ends (the multi-rate policy).
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/stages.hpp"
+
+namespace mast {
+
+double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, double t_limit) {
+  const SimulationSpec& sim = m.scenario.sim;
+  double t1 = std::min(t_limit, sim.t_end_s);
+  if (!d.actions.empty()) t1 = std::min(t1, d.actions.begin()->t_s);
+  t1 = std::min(t1, static_cast<double>(d.next_output_index) * sim.output_dt_s);
+  if (w.body_count() > 0 || m.options.brute_force) {
+    // fine steps of separation_dt_s (brute force: brute_force_dt_s throughout); near a stop,
+    // one step of up to 1.5 dt or two equal ones, so that no sliver of a step is left (ODE's
+    // constraint correction scales as 1/h)
+    const double dt = m.options.brute_force ? m.options.brute_force_dt_s : sim.step.separation_dt_s;
+    const double rest = t1 - d.t_s;
+    if (rest <= 1.5 * dt) return t1;
+    if (rest < 2.0 * dt) return d.t_s + 0.5 * rest;
+    return d.t_s + dt;
+  }
+  // coast grid: multiples of the coast step
+  const double dt = sim.step.coast_dt_s;
+  double k = std::floor(d.t_s / dt) + 1.0;
+  if (k * dt - d.t_s < 1e-9 * dt) k += 1.0;
+  t1 = std::min(t1, k * dt);
+  // close approaches: no monitored pair may touch within a step (conservative advancement)
+  const double safe = std::max(d.clearance.safe_step_s(), m.scenario.collision.min_step_s);
+  if (d.t_s + safe < t1) t1 = d.t_s + safe;
+  return t1;
+}
+
+bool output_due(const SimModel& m, SimData& d) {
+  const double dt_out = m.scenario.sim.output_dt_s;
+  const bool output_time = d.t_s >= static_cast<double>(d.next_output_index) * dt_out;
+  while (static_cast<double>(d.next_output_index) * dt_out <= d.t_s) ++d.next_output_index;
+  return output_time;
+}
+
+}  // namespace mast
