@@ -188,6 +188,21 @@ if(MAST_PYTHON3)
                        ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
 endif()
 
+# the CLI's progress line is unit-tested (test/cli/progress_test.cpp)
+target_sources(mast_tests PRIVATE cli/progress.cpp)
+# read-backs by independent Python scripts: the CCSDS exports (a parser written from the
+# standards) and the progress of mast mc on a pseudo-terminal
+if(MAST_PYTHON3)
+  add_test(NAME output.ccsds_read_back
+           COMMAND ${MAST_PYTHON3} ${CMAKE_SOURCE_DIR}/test/output/ccsds_read_back.py
+                   --mast $<TARGET_FILE:mast> --source ${CMAKE_SOURCE_DIR}
+                   --out ${CMAKE_BINARY_DIR}/test_tmp/output/ccsds_read_back)
+  add_test(NAME cli.progress_pty
+           COMMAND ${MAST_PYTHON3} ${CMAKE_SOURCE_DIR}/test/cli/progress_pty.py $<TARGET_FILE:mast>
+                   ${CMAKE_SOURCE_DIR}/scenarios/single_separation.json
+                   ${CMAKE_BINARY_DIR}/test_tmp/cli/progress_pty)
+endif()
+
 # --- the libFuzzer target (make fuzz; clang only, in build-fuzz/) ---------------------------
 # configured by `make fuzz` with CC=clang-14 CXX=clang++-14 and the engine compiled with
 # -fsanitize=fuzzer-no-link,address,undefined; only this target is built there

@@ -112,5 +112,6 @@ bench: build
 bench-quick: build
 	$(BUILD_DIR)/mast_bench --quick --out $(BUILD_DIR)/bench_quick.json
 
+# the build directories only: out/ holds the user's runs and campaigns (README)
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan build-fuzz out
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-fuzz

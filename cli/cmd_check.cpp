@@ -66,8 +66,15 @@ void print_routing(const Scenario& sc) {
                   "");
       continue;
     }
-    std::string module = p.route_module.empty() ? "(position)" : p.route_module;
+    // a payload without routing sits at its own attachment point (upper-stage frame)
+    std::string module = p.route_module.empty() ? "-" : p.route_module;
     std::string point = p.route_point;
+    if (p.route_module.empty()) {
+      const Vec3& x = p.attachment->point_us_m;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "at [%g, %g, %g] m", x.x(), x.y(), x.z());
+      point = buf;
+    }
     if (!p.dispenser.empty()) {
       module = "dispenser";
       point = p.dispenser + "/" + std::to_string(p.slot);
@@ -77,10 +84,13 @@ void print_routing(const Scenario& sc) {
     std::printf("  %-20s %-12s %-14s %-12s %10.3f  %s\n", p.name.c_str(), module.c_str(),
                 point.c_str(), type, p.separation.t_sep_s, p.separation.sequence.c_str());
   }
-  for (const DispenserSpec& d : sc.dispensers)
-    std::printf("  dispenser %-10s on %s %s, %zu slots, rail %.3f m\n", d.name.c_str(),
-                d.route_module.empty() ? "(pose)" : d.route_module.c_str(), d.route_point.c_str(),
-                d.slots_m.size(), d.rail_length_m);
+  for (const DispenserSpec& d : sc.dispensers) {
+    const std::string where = d.route_module.empty()
+                                  ? "at its own pose"
+                                  : "on " + d.route_module + " " + d.route_point;
+    std::printf("  dispenser %-10s %s, %zu slot%s, rail %.3f m\n", d.name.c_str(), where.c_str(),
+                d.slots_m.size(), d.slots_m.size() == 1 ? "" : "s", d.rail_length_m);
+  }
 }
 
 int cmd_check(const std::vector<std::string>& args) {

@@ -20,6 +20,7 @@
 #include "core/errors.hpp"
 #include "mc_mpi.hpp"
 #include "out_dir.hpp"
+#include "progress.hpp"
 #include "mc/campaign.hpp"
 #include "mc/requirement_stats.hpp"
 #include "output/run_outputs.hpp"
@@ -114,19 +115,6 @@ std::shared_ptr<const Scenario> load_with_digest(const std::string& path, std::s
   }
   digest = text_digest(r.text);
   return r.scenario;
-}
-
-std::string format_duration(double s) {
-  char buf[32];
-  if (!(s >= 0.0) || s > 1e7) return "?";
-  const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  else if (t >= 60)
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%lds", t);
-  return buf;
 }
 
 // SIGINT / SIGTERM during a campaign: a stop request (the campaign winds down); a second one
@@ -286,27 +274,18 @@ int cmd_mc(const std::vector<std::string>& args) {
   install_stop_handlers();
   const auto t0 = std::chrono::steady_clock::now();
   // under mpirun, a rank's stdout is the job's terminal but its stderr a pipe
-  const bool show = !quiet && (isatty(2) || (mpi_job && isatty(1)));
-  if (show) {
-    opt.progress = [&](const CampaignProgress& p) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double rate = wall > 0.0 ? double(p.ran_now) / wall : 0.0;
-      const double eta = rate > 0.0 ? double(p.total - p.done) / rate : -1.0;
-      std::fprintf(stderr, "\r  %lld/%lld runs, %.2f runs/s, ETA %s, collisions %lld, failed %lld   ",
-                   static_cast<long long>(p.done), static_cast<long long>(p.total), rate,
-                   format_duration(eta).c_str(), static_cast<long long>(p.collisions),
-                   static_cast<long long>(p.failures));
-    };
-  }
+  const bool terminal = isatty(2) || (mpi_job && isatty(1));
+  ProgressBar bar(*sc, (fs::path(out_dir) / "runs.csv").string(), stderr, !quiet, terminal);
+  opt.progress = [&bar](const CampaignProgress& p) { bar.update(p); };
   CampaignProgress p;
   try {
     p = run_campaign(sc, opt);
   } catch (const std::exception& e) {
-    if (show) std::fputc('\n', stderr);
+    bar.finish();
     std::fprintf(stderr, "mast mc: %s\n", e.what());
     return done(kInvalidInput);
   }
-  if (show) std::fputc('\n', stderr);
+  bar.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!quiet)
     std::printf("%s: %lld runs (%lld now, %lld %s) in %.2f s, %.2f runs/s; %lld stopped by a "

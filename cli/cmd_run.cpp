@@ -21,7 +21,7 @@ namespace {
 
 constexpr const char* kHelp =
     "usage: mast run SCENARIO [--out DIR] [--force] [--t-end S] [--fail-on-collision]\n"
-    "                [--fail-on-requirement] [--brute-force] [--report] [--quiet]\n"
+    "                [--fail-on-requirement] [--brute-force] [--report] [--ccsds] [--quiet]\n"
     "\n"
     "Runs a scenario to its end time and writes, in DIR (default out/<scenario file name>):\n"
     "  summary.json    status, times, steps, final ECI state and elements per body, events\n"
@@ -46,6 +46,7 @@ constexpr const char* kHelp =
     "                        payload an ODE body on its fixed joint from t = 0, every pair\n"
     "                        checked every step (same models; slow: docs/performance.md)\n"
     "  --report              also write report.html (as mast report DIR does)\n"
+    "  --ccsds               also write trajectory.oem and attitude.aem (as mast export DIR)\n"
     "\n"
     "A geometric collision stops the run (status \"collision\" in summary.json) unless the\n"
     "scenario sets /collision/continue_after_collision.\n"
@@ -63,6 +64,7 @@ struct RunArgs {
   bool fail_on_requirement = false;
   bool brute_force = false;
   bool report = false;
+  bool ccsds = false;
   bool force = false;
   std::optional<double> t_end_s;
 };
@@ -83,6 +85,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       r.brute_force = true;
     } else if (a == "--report") {
       r.report = true;
+    } else if (a == "--ccsds") {
+      r.ccsds = true;
     } else if (a == "--force") {
       r.force = true;
     } else if (a == "--t-end" && i + 1 < args.size()) {
@@ -182,6 +186,9 @@ int cmd_run(const std::vector<std::string>& args) {
     }
     if (!reqs.empty() && requirements_failed == 0 && !ra->quiet)
       std::printf("  requirements: all %zu met\n", reqs.size());
+    if (ra->ccsds)
+      write_ccsds(ra->out_dir, r.scenario->sim.atmosphere.epoch_julian_date,
+                  "MAST run of scenario " + r.scenario->name, true, true, ra->quiet);
     if (ra->report && write_report_for(ra->out_dir, ra->quiet) != kOk) return kInvalidInput;
     if (ra->fail_on_collision && collided > 0) return kCollision;
     if (ra->fail_on_requirement && requirements_failed > 0) return kRequirementFailed;

@@ -23,6 +23,11 @@ enum Exit : int {
 int cmd_check(const std::vector<std::string>& args);
 int cmd_run(const std::vector<std::string>& args);
 int cmd_report(const std::vector<std::string>& args);
+int cmd_export(const std::vector<std::string>& args);
+/// Writes DIR/trajectory.oem and/or DIR/attitude.aem from DIR/trajectory.csv (mast export,
+/// mast run --ccsds); prints each path unless quiet. Throws std::runtime_error.
+void write_ccsds(const std::string& dir, double epoch_julian_date_tt, const std::string& comment,
+                 bool oem, bool aem, bool quiet);
 /// Writes DIR/report.html with the default options (mast run --report); prints the path and
 /// size unless quiet, or the error. Returns kOk or kInvalidInput.
 int write_report_for(const std::string& dir, bool quiet);

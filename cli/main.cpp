@@ -20,6 +20,7 @@ constexpr const char* kUsage =
     "  check SCENARIO            validate a scenario file; print every error (exit 2) or ok\n"
     "  run SCENARIO [--out DIR]  run a scenario; write summary.json, trajectory.csv, events.csv\n"
     "     [--report]             ... and report.html\n"
+    "     [--ccsds]              ... and the CCSDS trajectory.oem and attitude.aem\n"
     "     [--force]              (--force: replace a previous run's outputs in DIR)\n"
     "  mc SCENARIO --runs N      Monte Carlo campaign of the scenario's dispersions\n"
     "     [--seed S] [--threads T] [--out DIR] [--runs-range A:B] [--resume | --force] [--quiet]\n"
@@ -29,6 +30,7 @@ constexpr const char* kUsage =
     "     [--seed S] [--threads T] [--starts J] [--from DIR] [--out DIR]\n"
     "  report DIR                write DIR/report.html: 3D playback, plots, tables of a run\n"
     "                            or histograms of a Monte Carlo campaign\n"
+    "  export DIR [--oem] [--aem]  CCSDS orbit (OEM) and attitude (AEM) ephemerides of a run\n"
     "\n"
     "  mast <command> --help     help for one command\n"
     "  mast --version            print the version\n"
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
   if (cmd == "merge") return mast::cli::cmd_merge(args);
   if (cmd == "report") return mast::cli::cmd_report(args);
   if (cmd == "worst") return mast::cli::cmd_worst(args);
+  if (cmd == "export") return mast::cli::cmd_export(args);
   std::fprintf(stderr, "mast: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
   return mast::cli::kUsage;
 }

@@ -17,7 +17,10 @@
 #include "report/csv_reader.hpp"
 #include "report/hull.hpp"
 #include "report/io.hpp"
+#include "report/page_numbers.hpp"
 #include "report/report.hpp"
+#include "report/run_series.hpp"
+#include "report/trajectory_reader.hpp"
 
 namespace mast::report {
 
@@ -36,102 +39,6 @@ Vec3 vec3(const json& j, const std::string& what) {
 double num(const json& j, const char* key, double fallback) {
   const auto it = j.find(key);
   return it != j.end() && it->is_number() ? it->get<double>() : fallback;
-}
-
-// compact numbers: fixed decimals without trailing zeros, null when not finite
-void put_fixed(std::string& out, double v, int decimals) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  char buf[64];
-  int n = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  if (std::strchr(buf, '.') != nullptr) {
-    while (n > 0 && buf[n - 1] == '0') --n;
-    if (n > 0 && buf[n - 1] == '.') --n;
-  }
-  if (n == 2 && buf[0] == '-' && buf[1] == '0') buf[0] = '0', n = 1;
-  out.append(buf, static_cast<std::size_t>(n));
-}
-
-void put_time(std::string& out, double t) {
-  char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%.10g", t);
-  out.append(buf, static_cast<std::size_t>(n));
-}
-
-// the samples of trajectory.csv, per body
-struct Trajectory {
-  std::vector<double> t_s;
-  std::vector<std::vector<Vec3>> pos, vel;
-  std::vector<std::vector<Quat>> quat;
-};
-
-Trajectory read_trajectory(const fs::path& path, const std::vector<std::string>& names) {
-  CsvStream csv(path.string());
-  const std::string p = path.string();
-  const char* cols[] = {"t_s",           "body",          "pos_eci_x_m",        "pos_eci_y_m",
-                        "pos_eci_z_m",   "vel_eci_x_mps", "vel_eci_y_mps",      "vel_eci_z_mps",
-                        "quat_body_to_eci_w", "quat_body_to_eci_x", "quat_body_to_eci_y",
-                        "quat_body_to_eci_z"};
-  int c[12];
-  for (int i = 0; i < 12; ++i) {
-    c[i] = csv.column(cols[i]);
-    if (c[i] < 0) throw std::runtime_error(p + ": no column " + cols[i]);
-  }
-  std::map<std::string, int> index;
-  for (std::size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
-  Trajectory tr;
-  const std::size_t nb = names.size();
-  tr.pos.resize(nb);
-  tr.vel.resize(nb);
-  tr.quat.resize(nb);
-  std::vector<char> seen(nb, 0);
-  auto close_sample = [&]() {
-    for (std::size_t b = 0; b < nb; ++b)
-      if (!seen[b])
-        throw std::runtime_error(p + ": body " + names[b] + " has no row at t = " +
-                                 std::to_string(tr.t_s.back()) + " s");
-  };
-  std::vector<std::string> row;
-  while (csv.next(row)) {
-    const std::size_t line = csv.line();
-    auto f = [&](int k) { return csv_number(row[static_cast<std::size_t>(c[k])], p, line, cols[k]); };
-    const double t = f(0);
-    const auto it = index.find(row[static_cast<std::size_t>(c[1])]);
-    if (it == index.end())
-      throw std::runtime_error(p + ":" + std::to_string(line) + ": body '" +
-                               row[static_cast<std::size_t>(c[1])] + "' is not in geometry.json");
-    const auto b = static_cast<std::size_t>(it->second);
-    if (tr.t_s.empty() || t != tr.t_s.back()) {
-      if (!tr.t_s.empty()) {
-        if (t < tr.t_s.back())
-          throw std::runtime_error(p + ":" + std::to_string(line) + ": time goes back");
-        close_sample();
-      }
-      tr.t_s.push_back(t);
-      std::fill(seen.begin(), seen.end(), 0);
-      for (std::size_t k = 0; k < nb; ++k) {
-        tr.pos[k].emplace_back(Vec3::Zero());
-        tr.vel[k].emplace_back(Vec3::Zero());
-        tr.quat[k].emplace_back(Quat::Identity());
-      }
-    }
-    // a repeated sample time (the end coinciding with an output time) overwrites
-    seen[b] = 1;
-    tr.pos[b].back() = Vec3(f(2), f(3), f(4));
-    tr.vel[b].back() = Vec3(f(5), f(6), f(7));
-    tr.quat[b].back() = Quat(f(8), f(9), f(10), f(11)).normalized();
-  }
-  if (tr.t_s.empty()) throw std::runtime_error(p + ": no samples");
-  // a run that failed may have stopped in the middle of a sample: drop that sample
-  if (std::find(seen.begin(), seen.end(), 0) != seen.end() && tr.t_s.size() > 1) {
-    tr.t_s.pop_back();
-    for (std::size_t k = 0; k < nb; ++k) tr.pos[k].pop_back(), tr.vel[k].pop_back(), tr.quat[k].pop_back();
-    return tr;
-  }
-  close_sample();
-  return tr;
 }
 
 // keeps a track's quaternions on one hemisphere, so that the page's slerp is the short arc
@@ -228,7 +135,7 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     radius[i] = geometry["bodies"][i].value("collision_radius_m", 0.0);
   }
 
-  const Trajectory tr = read_trajectory(dir / "trajectory.csv", names);
+  const Trajectory tr = read_trajectory((dir / "trajectory.csv").string(), names);
   const std::size_t ns = tr.t_s.size();
 
   // the times every track must keep: events, pair minima and flags
@@ -256,7 +163,8 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
         if (v.is_number()) ts.push_back(v.get<double>());
     for (double t : ts) key(a->second, t), key(b->second, t);
   }
-  for (std::size_t b = 0; b < nb; ++b) key(b, t_free[b]), key(b, t_release[b]), key(b, t_command[b]);
+  for (std::size_t b = 0; b < nb; ++b)
+    key(b, t_free[b]), key(b, t_release[b]), key(b, t_command[b]);
 
   // the upper stage's attitude and the LVLH frame at every sample
   std::vector<Quat> q_us = tr.quat[0], q_lvlh(ns);
@@ -308,12 +216,13 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     // the frame: upper stage attitude and LVLH, one time base
     std::vector<std::size_t> fk;
     for (double t : key_times[0]) add_samples_around(tr.t_s, t, 1, fk);
-    const auto keep_frame = decimate_indices(ns, fk, [&](std::size_t i, std::size_t k, std::size_t j) {
-      const double u = (tr.t_s[k] - tr.t_s[i]) / (tr.t_s[j] - tr.t_s[i]);
-      const double e1 = angle_between(q_us[i].slerp(u, q_us[j]), q_us[k]);
-      const double e2 = angle_between(q_lvlh[i].slerp(u, q_lvlh[j]), q_lvlh[k]);
-      return std::max(e1, e2) / tol.angle_rad;
-    });
+    const auto keep_frame =
+        decimate_indices(ns, fk, [&](std::size_t i, std::size_t k, std::size_t j) {
+          const double u = (tr.t_s[k] - tr.t_s[i]) / (tr.t_s[j] - tr.t_s[i]);
+          const double e1 = angle_between(q_us[i].slerp(u, q_us[j]), q_us[k]);
+          const double e2 = angle_between(q_lvlh[i].slerp(u, q_lvlh[j]), q_lvlh[k]);
+          return std::max(e1, e2) / tol.angle_rad;
+        });
     samples_out += keep_frame.size();
     std::string s = "\"frame\":{\"t\":[";
     for (std::size_t n = 0; n < keep_frame.size(); ++n) {
@@ -352,9 +261,12 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
       }
       s += ",\"t_switch_s\":";
       // the page uses the attached track before the free track's second sample
-      if (att[b].t_s.empty()) s += "0";
-      else if (fre[b].t_s.empty()) s += "null";
-      else put_time(s, att[b].t_s.back());
+      if (att[b].t_s.empty())
+        s += "0";
+      else if (fre[b].t_s.empty())
+        s += "null";
+      else
+        put_time(s, att[b].t_s.back());
       s += '}';
     }
     return s + "]";
@@ -365,8 +277,9 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
   std::map<std::pair<std::size_t, std::size_t>, PairSeries> series;
   if (fs::exists(pairs_path)) {
     const CsvTable csv = read_csv(pairs_path.string());
-    const char* cols[] = {"t_s", "body_a", "body_b", "cog_distance_m", "surface_distance_m",
-                          "surface_exact", "range_rate_mps", "flags"};
+    const char* cols[] = {
+        "t_s",           "body_a",         "body_b", "cog_distance_m", "surface_distance_m",
+        "surface_exact", "range_rate_mps", "flags"};
     int c[8];
     for (int i = 0; i < 8; ++i) {
       c[i] = csv.column(cols[i]);
@@ -442,45 +355,56 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     keep.push_back(static_cast<std::size_t>(min_s));
     keep.push_back(static_cast<std::size_t>(min_c));
     for (std::size_t k = 1; k < s.t.size(); ++k)
-      if (s.flags[k] != s.flags[k - 1] || s.exact[k] != s.exact[k - 1]) keep.push_back(k - 1), keep.push_back(k);
-    const auto kept = decimate_indices(s.t.size(), keep, [&](std::size_t i, std::size_t k, std::size_t j) {
-      const double u = (s.t[k] - s.t[i]) / (s.t[j] - s.t[i]);
-      auto e = [&](const std::vector<double>& v, double tol) {
-        if (!std::isfinite(v[i]) || !std::isfinite(v[j]) || !std::isfinite(v[k]))
-          return std::isfinite(v[i]) == std::isfinite(v[k]) && std::isfinite(v[j]) == std::isfinite(v[k]) ? 0.0 : 2.0;
-        return std::abs(v[i] + u * (v[j] - v[i]) - v[k]) / tol;
-      };
-      return std::max({e(s.surf, 0.002), e(s.cog, 0.002), e(s.rdot, 0.0005), e(s.dv, 0.0005),
-                       e(s.grow, 0.002)});
-    });
+      if (s.flags[k] != s.flags[k - 1] || s.exact[k] != s.exact[k - 1])
+        keep.push_back(k - 1), keep.push_back(k);
+    const auto kept =
+        decimate_indices(s.t.size(), keep, [&](std::size_t i, std::size_t k, std::size_t j) {
+          const double u = (s.t[k] - s.t[i]) / (s.t[j] - s.t[i]);
+          auto e = [&](const std::vector<double>& v, double tol) {
+            if (!std::isfinite(v[i]) || !std::isfinite(v[j]) || !std::isfinite(v[k]))
+              return std::isfinite(v[i]) == std::isfinite(v[k]) &&
+                             std::isfinite(v[j]) == std::isfinite(v[k])
+                         ? 0.0
+                         : 2.0;
+            return std::abs(v[i] + u * (v[j] - v[i]) - v[k]) / tol;
+          };
+          return std::max({e(s.surf, 0.002), e(s.cog, 0.002), e(s.rdot, 0.0005), e(s.dv, 0.0005),
+                           e(s.grow, 0.002)});
+        });
     if (n_pairs) pairs_text += ',';
     ++n_pairs;
-    pairs_text += "{\"a\":" + std::to_string(in.a) + ",\"b\":" + std::to_string(in.b) +
-                  ",\"sphere_sum_m\":";
+    pairs_text +=
+        "{\"a\":" + std::to_string(in.a) + ",\"b\":" + std::to_string(in.b) + ",\"sphere_sum_m\":";
     put_fixed(pairs_text, radius[in.a] + radius[in.b], 6);
     pairs_text += ",\"t_spheres_from_s\":";
     put_time(pairs_text, t_active + grace);
     pairs_text += ",\"summary\":" + in.entry->dump();
-    auto put_channel = [&](const char* name, auto get, int decimals) {
-      pairs_text += ",\"";
-      pairs_text += name;
-      pairs_text += "\":[";
-      for (std::size_t n = 0; n < kept.size(); ++n) {
-        if (n) pairs_text += ',';
-        const double v = get(kept[n]);
-        if (decimals < 0) put_time(pairs_text, v);
-        else put_fixed(pairs_text, v, decimals);
-      }
-      pairs_text += ']';
-    };
-    put_channel("t", [&](std::size_t k) { return s.t[k]; }, -1);
-    put_channel("cog", [&](std::size_t k) { return s.cog[k]; }, 5);
-    put_channel("surf", [&](std::size_t k) { return s.surf[k]; }, 5);
-    put_channel("exact", [&](std::size_t k) { return static_cast<double>(s.exact[k]); }, 0);
-    put_channel("rdot", [&](std::size_t k) { return s.rdot[k]; }, 6);
-    put_channel("dv", [&](std::size_t k) { return s.dv[k]; }, 6);
-    put_channel("grow", [&](std::size_t k) { return s.grow[k]; }, 5);
-    put_channel("flags", [&](std::size_t k) { return static_cast<double>(s.flags[k]); }, 0);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "t", kept, [&](std::size_t k) { return s.t[k]; }, -1);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "cog", kept, [&](std::size_t k) { return s.cog[k]; }, 5);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "surf", kept, [&](std::size_t k) { return s.surf[k]; }, 5);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "exact", kept, [&](std::size_t k) { return static_cast<double>(s.exact[k]); },
+        0);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "rdot", kept, [&](std::size_t k) { return s.rdot[k]; }, 6);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "dv", kept, [&](std::size_t k) { return s.dv[k]; }, 6);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "grow", kept, [&](std::size_t k) { return s.grow[k]; }, 5);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "flags", kept, [&](std::size_t k) { return static_cast<double>(s.flags[k]); },
+        0);
     pairs_text += '}';
   }
   pairs_text += ']';
@@ -538,13 +462,18 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
                      {"stage", closest[1] ? *closest[1]->entry : json(nullptr)}};
   page["pairs_monitored"] = pairs_summary.size();
 
+  // the upper stage's rates and torque (kept around every event), the joint loads
+  const std::string more_series = stage_series_json(tr, key_times[0]) + "," +
+                                  joint_loads_json((dir / "joint_loads.csv").string());
+
   PoseTolerance tol = opt.tolerance;
   std::string head = page.dump();
   head.pop_back();  // the closing brace: the large parts follow
   std::string tracks;
   for (int attempt = 0;; ++attempt) {
     tracks = build_tracks(tol);
-    const std::size_t total = head.size() + tracks.size() + pairs_text.size() + 300;
+    const std::size_t total =
+        head.size() + tracks.size() + pairs_text.size() + more_series.size() + 300;
     if (total <= data_budget_bytes || attempt >= 20) break;
     tol.pos_m *= 2.0;
     tol.angle_rad *= 2.0;
@@ -558,7 +487,8 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     stats->samples_out = samples_out;
     stats->tolerance_used = tol;
   }
-  return head + ",\"decimation\":" + dec.dump() + "," + tracks + "," + pairs_text + "}";
+  return head + ",\"decimation\":" + dec.dump() + "," + tracks + "," + pairs_text + "," +
+         more_series + "}";
 }
 
 }  // namespace mast::report

@@ -39,6 +39,7 @@
     if (a !== 0 && (a < 1e-3 || a >= 1e6)) return v.toExponential(Math.max(1, (digits || 4) - 1));
     return v.toFixed(digits === undefined ? 4 : digits).replace(/\.?0+$/, function (m) { return m.indexOf('.') >= 0 ? '' : m; });
   }
+  function plural(n, noun) { return n + ' ' + noun + (n === 1 ? '' : 's'); }
   function fmtT(t) { return t === null || t === undefined ? '\u2014' : (Math.round(t * 1000) / 1000).toFixed(3); }
   function vecStr(v, d) { return v ? '[' + v.map(function (x) { return fmt(x, d === undefined ? 4 : d); }).join(', ') + ']' : '\u2014'; }
   function table(tbl, headers, rows, rowAttrs) {
@@ -125,8 +126,19 @@
     var n = bins || Math.max(5, Math.min(40, Math.ceil(Math.sqrt(v.length)))), w = (hi - lo) / n;
     var counts = new Array(n).fill(0);
     v.forEach(function (x) { counts[Math.min(n - 1, Math.floor((x - lo) / w))]++; });
-    var labels = counts.map(function (_, i) { return fmt(lo + (i + 0.5) * w, 4); });
+    var labels = binLabels(lo, w, n);
     return { labels: labels, counts: counts, n: v.length, lo: lo, hi: hi };
+  }
+  // bin centres with as many decimals as the bin width needs: no two labels alike
+  function binLabels(lo, w, n) {
+    var a = Math.max(Math.abs(lo), Math.abs(lo + n * w)), out = [];
+    var dec = Math.max(0, Math.ceil(-Math.log10(w)) + 1);
+    var sig = Math.max(2, Math.ceil(Math.log10(a / w)) + 2);
+    for (var i = 0; i < n; i++) {
+      var c = lo + (i + 0.5) * w;
+      out.push(a >= 1e-3 && a < 1e6 && dec <= 8 ? c.toFixed(dec) : c.toExponential(sig - 1));
+    }
+    return out;
   }
   function histChart(canvas, title, xTitle, color) {
     return makeChart(canvas, {
@@ -181,7 +193,8 @@
   // colours: upper-stage parts by kind, payloads by family
   var PART_COLORS = { core: 0x9aa5b1, adapter: 0x6b7280, hex: 0xcbd5e1, plate: 0xb8c4d2, column: 0xa3b1c2,
                       tower: 0xc7d2fe, dispenser: 0x94a3b8, generic: 0xaab4c0 };
-  var FAMILY_COLORS = [0xf59e0b, 0x10b981, 0x3b82f6, 0xec4899, 0x8b5cf6, 0x14b8a6, 0xeab308, 0xf97316];
+  // orange and red mean a collision-sphere flag and a contact: no family colour is near them
+  var FAMILY_COLORS = [0x3b82f6, 0x10b981, 0x8b5cf6, 0x06b6d4, 0x84cc16, 0x6366f1, 0x14b8a6, 0xa855f7];
   function familyOf(name) { return name.replace(/[_\-]?\d+$/, ''); }
 
   function shapeGeometry(s) {
@@ -455,6 +468,7 @@
     markerPos.needsUpdate = true;
     if (R.follow >= 0) R.target = R.objects[R.follow].pos.clone();
     if ($('auto-fit').checked) fitToPoses();
+    else frameEvents(t);
     updateTrails();
     R.axes.scale.setScalar(R.stageRadius * 1.5);
     R.axes.quaternion.set(0, 0, 0, 1);
@@ -494,18 +508,99 @@
     R.sun.position.copy(R.camera.position).add(new THREE.Vector3(dist, dist * 0.5, dist * 1.5));
     R.sun.target.position.copy(R.target);
     R.renderer.render(R.scene, R.camera);
-    // labels
-    var mode = $('show-labels').value, v = new THREE.Vector3();
+    placeLabels(w, h);
+    updateScaleBar(h);
+  }
+
+  // body labels: the flagged first, then the stage, the separating and the free bodies, the
+  // nearest first; a label that would overlap one already placed moves up or down a line, or
+  // is left out
+  function placeLabels(w, h) {
+    var mode = $('show-labels').value, v = new THREE.Vector3(), items = [], placed = [];
     R.objects.forEach(function (o, i) {
-      var phase = phaseAt(o.body, R.t);
-      var show = mode === 'all' || (mode === 'moving' && (i === 0 || phase !== 'attached' || o.label.className === 'hot'));
-      if (!show) { o.label.style.display = 'none'; return; }
+      var phase = phaseAt(o.body, R.t), hot = o.label.className === 'hot';
+      var show = mode === 'all' || (mode === 'moving' && (i === 0 || phase !== 'attached' || hot));
+      o.label.style.display = 'none';
+      if (!show) return;
       v.copy(o.pos).project(R.camera);
-      if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.05 || Math.abs(v.y) > 1.05) { o.label.style.display = 'none'; return; }
-      o.label.style.display = '';
-      o.label.style.left = ((v.x + 1) / 2 * w) + 'px';
-      o.label.style.top = ((1 - v.y) / 2 * h) + 'px';
+      if (v.z > 1 || v.z < -1 || Math.abs(v.x) > 1.05 || Math.abs(v.y) > 1.05) return;
+      items.push({ o: o, x: (v.x + 1) / 2 * w, y: (1 - v.y) / 2 * h, depth: v.z,
+                   rank: hot ? 0 : i === 0 ? 1 : phase === 'separating' ? 2 : 3 });
     });
+    items.sort(function (a, b) { return a.rank - b.rank || a.depth - b.depth; });
+    var lineH = 14, shifts = [0, -lineH, lineH, -2 * lineH, 2 * lineH, -3 * lineH, 3 * lineH];
+    items.forEach(function (it) {
+      var lab = it.o.label;
+      lab.style.display = '';
+      var lw = lab.offsetWidth || 8 * lab.textContent.length;
+      for (var k = 0; k < shifts.length; k++) {
+        var box = { x0: it.x + 6, x1: it.x + 6 + lw, y0: it.y + shifts[k] - lineH / 2, y1: it.y + shifts[k] + lineH / 2 };
+        if (box.x1 > w + 20 || box.y0 < 0 || box.y1 > h) continue;
+        var clash = placed.some(function (p) { return box.x0 < p.x1 && p.x0 < box.x1 && box.y0 < p.y1 && p.y0 < box.y1; });
+        if (clash) continue;
+        placed.push(box);
+        lab.style.left = it.x + 'px';
+        lab.style.top = (it.y + shifts[k]) + 'px';
+        return;
+      }
+      lab.style.display = 'none';
+    });
+    R.labelBoxes = placed;
+  }
+
+  // a scale bar of a round length (1, 2 or 5 x 10^k m) about 110 px long at the target's depth
+  function updateScaleBar(h) {
+    var mPerPx = 2 * R.offset.length() * Math.tan(R.camera.fov * Math.PI / 360) / h;
+    var want = 110 * mPerPx, p = Math.pow(10, Math.floor(Math.log10(want))), n = want / p;
+    var len = (n >= 5 ? 5 : n >= 2 ? 2 : 1) * p;
+    var bar = $('scale-bar');
+    bar.firstChild.style.width = (len / mPerPx).toFixed(1) + 'px';
+    bar.lastChild.textContent = (len >= 1 ? fmt(len, 0) : fmt(len, 3)) + ' m (at the view centre)';
+    R.scaleBarM = len;
+  }
+
+  // what moves near each event: a separation (the stage and the payload, from 2 s before the
+  // command to 40 s after the payload is free), a flag or contact (the pair, +-10 s)
+  function buildActions() {
+    R.actions = [];
+    D.bodies.forEach(function (b, i) {
+      if (i === 0 || b.t_command_s === null) return;
+      var tf = b.t_free_s !== null ? Math.max(b.t_free_s, b.t_command_s) : b.t_command_s;
+      R.actions.push({ t: b.t_command_s, t0: b.t_command_s - 2, t1: tf + 40, bodies: [0, i], what: 'separation of ' + b.name });
+    });
+    (D.pair_table || []).forEach(function (p) {
+      var ia = bodyIndex(p.body_a), ib = bodyIndex(p.body_b), ft = p.first_flag_time_s || {};
+      if (ia < 0 || ib < 0) return;
+      for (var k in ft)
+        if (k !== 'flyby') R.actions.push({ t: ft[k], t0: ft[k] - 10, t1: ft[k] + 10, bodies: [ia, ib], what: k + ' ' + p.body_a + ' / ' + p.body_b });
+      if (ft.flyby !== undefined) {
+        var tm = p.t_min_surface_distance_s;
+        R.actions.push({ t: tm, t0: tm - 10, t1: tm + 10, bodies: [ia, ib], what: 'fly-by ' + p.body_a + ' / ' + p.body_b });
+      }
+    });
+  }
+  function actionBodiesAt(t) {
+    var set = [];
+    R.actions.forEach(function (a) {
+      if (t >= a.t0 && t <= a.t1) a.bodies.forEach(function (b) { if (set.indexOf(b) < 0) set.push(b); });
+    });
+    return set;
+  }
+  // near an event, the camera keeps its direction and frames the bodies involved
+  function frameEvents(t) {
+    if (!$('frame-events').checked || R.follow >= 0) return;
+    var set = actionBodiesAt(t);
+    if (!set.length) return;
+    var box = new THREE.Box3();
+    set.forEach(function (i) {
+      var o = R.objects[i], r = Math.max(0.2, o.body.collision_radius_m || 0.2);
+      box.expandByPoint(o.pos.clone().addScalar(r));
+      box.expandByPoint(o.pos.clone().addScalar(-r));
+    });
+    var sphere = box.getBoundingSphere(new THREE.Sphere());
+    R.target = sphere.center.clone();
+    var aspect = Math.min(1, R.camera.aspect || 1.5);
+    R.offset.setLength(Math.max(sphere.radius, 0.5) / Math.sin((R.camera.fov * Math.PI / 180) / 2) / aspect * 1.1);
   }
 
   function lastEventBefore(t) {
@@ -619,7 +714,7 @@
       updateView();
     });
     $('fit').addEventListener('click', function () { fitAll(); updateView(); });
-    ['show-labels', 'show-spheres', 'auto-fit', 'trails'].forEach(function (id) { $(id).addEventListener('change', updateView); });
+    ['show-labels', 'show-spheres', 'auto-fit', 'trails', 'frame-events'].forEach(function (id) { $(id).addEventListener('change', updateView); });
     // mouse: orbit about the target, wheel zoom, shift / right drag pan
     var canvas = $('view'), drag = null;
     canvas.addEventListener('contextmenu', function (e) { e.preventDefault(); });
@@ -751,8 +846,8 @@
     var mins = [{ x: p.summary.t_min_surface_distance_s, y: pos(p.summary.min_surface_distance_m) }];
     if (p.summary.flyby_refined_time_s !== undefined)
       mins.push({ x: p.summary.flyby_refined_time_s, y: pos(p.summary.flyby_refined_min_distance_m) });
-    R.chDist.data.datasets.push(ds('minimum surface distance (clearance monitor)', mins, '#f59e0b',
-      { showLine: false, pointRadius: 5, pointStyle: 'triangle', borderColor: '#b45309' }));
+    R.chDist.data.datasets.push(ds('minimum surface distance (clearance monitor)', mins, '#1e3a8a',
+      { showLine: false, pointRadius: 5, pointStyle: 'triangle', borderColor: '#1e3a8a' }));
     R.chDist.options.plugins.title.text = 'Distance ' + D.bodies[p.a].name + ' / ' + D.bodies[p.b].name;
     R.chDist.options.scales.y.min = floor;
     R.chVel.data.datasets = [
@@ -768,6 +863,105 @@
     notes.push('collision spheres (radius about each CoG) ' + fmt(D.bodies[p.a].collision_radius_m, 3) + ' + ' + fmt(D.bodies[p.b].collision_radius_m, 3) + ' m, checked from ' + fmtT(p.t_spheres_from_s) + ' s');
     $('pair-note').textContent = notes.join('; ') + '.';
     updateView();
+  }
+
+  // the upper stage: body rates and AOCS torque, with the attitude-mode timeline (a band of
+  // the modes in force along the top of both plots) and the burns
+  var AXIS_COLORS = ['#2563eb', '#059669', '#7c3aed'];
+  function modeIntervals() {
+    var out = [], modes = D.events.filter(function (e) { return e.event === 'attitude_mode'; });
+    modes.forEach(function (e, k) {
+      var name = String(e.detail || e.body).replace(/^attitude mode /, '');
+      out.push({ t0: e.t_s, t1: k + 1 < modes.length ? modes[k + 1].t_s : D.t_end_s, name: name, burn: false });
+    });
+    var start = null;
+    D.events.forEach(function (e) {
+      if (e.event === 'manoeuvre_start') start = e;
+      if (e.event === 'manoeuvre_end' && start) { out.push({ t0: start.t_s, t1: e.t_s, name: 'burn', burn: true }); start = null; }
+    });
+    return out;
+  }
+  var modePlugin = {
+    id: 'mastModes',
+    afterDatasetsDraw: function (chart) {
+      if (!chart.options.mastModes) return;
+      var x = chart.scales.x, a = chart.chartArea, ctx = chart.ctx;
+      ctx.save();
+      R.modes.forEach(function (m, k) {
+        var x0 = Math.max(a.left, x.getPixelForValue(m.t0)), x1 = Math.min(a.right, x.getPixelForValue(m.t1));
+        if (x1 <= x0) return;
+        var y = a.top + (m.burn ? 13 : 0);
+        ctx.fillStyle = m.burn ? 'rgba(124,58,237,0.35)' : (k % 2 ? 'rgba(100,116,139,0.28)' : 'rgba(100,116,139,0.16)');
+        ctx.fillRect(x0, y, x1 - x0, 12);
+        ctx.fillStyle = '#1f2937';
+        ctx.font = '10px system-ui, sans-serif';
+        var label = m.name;
+        if (ctx.measureText(label).width < x1 - x0 - 4) ctx.fillText(label, x0 + 2, y + 9);
+      });
+      ctx.restore();
+    }
+  };
+  function vecSeries(t, flat, k) {
+    var out = [];
+    for (var n = 0; n < t.length; n++) out.push({ x: t[n], y: flat[3 * n + k] });
+    return out;
+  }
+  function buildStagePlots() {
+    var S = D.stage;
+    if (!S || !S.t.length) { $('stage-note').textContent = 'trajectory.csv has no body-rate columns.'; return; }
+    R.modes = modeIntervals();
+    var peak = function (flat) { var m = 0; flat.forEach(function (v) { if (v !== null) m = Math.max(m, Math.abs(v)); }); return m; };
+    var modeOpts = function (o) { o.mastModes = true; o.layout = { padding: { top: 4 } }; };
+    R.chStageRate = makeChart($('chart-stage-rate'), {
+      type: 'line', plugins: [modePlugin],
+      data: { datasets: ['x', 'y', 'z'].map(function (c, k) { return ds('rate ' + c + ' (body)', vecSeries(S.t, S.rate_dps, k), AXIS_COLORS[k]); }) },
+      options: lineOpts('Upper stage body rate wrt ECI', 'deg/s', modeOpts)
+    });
+    R.chStageTorque = makeChart($('chart-stage-torque'), {
+      type: 'line', plugins: [modePlugin],
+      data: { datasets: ['x', 'y', 'z'].map(function (c, k) { return ds('AOCS torque ' + c + ' (body)', vecSeries(S.t, S.torque_nm, k), AXIS_COLORS[k], { stepped: true }); }) },
+      options: lineOpts('AOCS control torque', 'N m', modeOpts)
+    });
+    var names = R.modes.filter(function (m) { return !m.burn; }).map(function (m) { return fmtT(m.t0) + ' s ' + m.name; });
+    $('stage-note').textContent = 'Largest rate component ' + fmt(peak(S.rate_dps), 4) + ' deg/s, largest torque component ' +
+      fmt(peak(S.torque_nm), 4) + ' N m. ' + (names.length ? 'Attitude modes (band on top; burns violet): ' + names.join(', ') + '.' : 'No AOCS attitude mode in this scenario.');
+    [R.chStageRate, R.chStageTorque].forEach(clickToSeek);
+  }
+
+  // the fixed joint's force and torque on each payload in its ODE window (paper Fig. 8)
+  function buildJointLoadPlots() {
+    var J = D.joint_loads || [], sel = $('jl-payload');
+    if (!J.length) {
+      sel.appendChild(el('option', null, 'none'));
+      $('jl-note').textContent = 'joint_loads.csv has no rows (no payload was on an ODE joint).';
+      return;
+    }
+    J.forEach(function (j, i) { sel.appendChild(el('option', { value: String(i) }, j.payload)); });
+    R.chJlForce = makeChart($('chart-jl-force'), { type: 'line', data: { datasets: [] }, options: lineOpts('Joint force on the payload (payload axes)', 'N') });
+    R.chJlTorque = makeChart($('chart-jl-torque'), { type: 'line', data: { datasets: [] }, options: lineOpts('Joint torque about the interface point (payload axes)', 'N m') });
+    [R.chJlForce, R.chJlTorque].forEach(clickToSeek);
+    var show = function (i) {
+      var j = J[i];
+      R.chJlForce.data.datasets = ['x', 'y', 'z'].map(function (c, k) { return ds('F' + c, vecSeries(j.t, j.force_n, k), AXIS_COLORS[k]); });
+      R.chJlTorque.data.datasets = ['x', 'y', 'z'].map(function (c, k) { return ds('T' + c, vecSeries(j.t, j.torque_nm, k), AXIS_COLORS[k]); });
+      [R.chJlForce, R.chJlTorque].forEach(function (c) { c.update(); });
+      var fmax = 0, tmax = 0;
+      for (var n = 0; n < j.t.length; n++) {
+        fmax = Math.max(fmax, Math.hypot(j.force_n[3 * n], j.force_n[3 * n + 1], j.force_n[3 * n + 2]));
+        tmax = Math.max(tmax, Math.hypot(j.torque_nm[3 * n], j.torque_nm[3 * n + 1], j.torque_nm[3 * n + 2]));
+      }
+      var b = D.bodies[bodyIndex(j.payload)] || {};
+      $('jl-note').textContent = j.payload + ': largest |F| ' + fmt(fmax, 4) + ' N, largest |T| ' + fmt(tmax, 4) + ' N m, from ' +
+        fmtT(j.t[0]) + ' s to ' + fmtT(j.t[j.t.length - 1]) + ' s; released (joint destroyed) at ' + fmtT(b.t_release_s) + ' s.';
+    };
+    sel.addEventListener('change', function () { show(parseInt(this.value, 10)); });
+    show(0);
+  }
+  function clickToSeek(c) {
+    c.options.onClick = function (evt) {
+      var x = c.scales.x.getValueForPixel(evt.x);
+      if (isFinite(x)) { play(false); setTime(x); }
+    };
   }
 
   function buildTables() {
@@ -790,7 +984,7 @@
     bar($('chart-sepvel'), 'Separation velocity (m/s)', seps.map(function (s) { return s.separation_velocity_mps; }), '#3b82f6', reqV, 'required minimum');
     bar($('chart-tipoff'), 'Tip-off rate relative to the stage (deg/s)', seps.map(function (s) {
       var w = s.tip_off_rate_relative_body_dps; return w ? Math.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) : null;
-    }), '#f59e0b', reqT, 'allowed maximum');
+    }), '#0d9488', reqT, 'allowed maximum');
     // requirements
     var reqs = D.requirements || [];
     if (!reqs.length) table($('requirements'), ['requirement'], [['none set in the scenario (requirements section)']]);
@@ -845,8 +1039,8 @@
     for (var k in fc) nflag += fc[k];
     var dec = D.decimation || {};
     $('headline').textContent = D.bodies.length + ' bodies, ' + D.separations.length + ' separations, ' + D.pairs_monitored +
-      ' pairs monitored (' + (fc.geometry || 0) + ' geometric contacts, ' + (fc.constant_spheres || 0) + ' constant-sphere, ' +
-      (fc.growing_spheres || 0) + ' growing-sphere and ' + (fc.flyby || 0) + ' fly-by flags); simulated ' + fmtT(D.t_end_s) + ' of ' +
+      ' pairs monitored (' + plural(fc.geometry || 0, 'geometric contact') + ', ' + (fc.constant_spheres || 0) + ' constant-sphere, ' +
+      (fc.growing_spheres || 0) + ' growing-sphere and ' + plural(fc.flyby || 0, 'fly-by flag') + '); simulated ' + fmtT(D.t_end_s) + ' of ' +
       fmtT(D.t_end_scenario_s) + ' s in ' + fmt(D.wall_time_s, 2) + ' s; trajectory shown within ' + fmt(dec.pos_tol_m * 100, 2) + ' cm and ' +
       fmt(dec.angle_tol_deg, 2) + ' deg (' + dec.samples_out + ' of ' + dec.samples_in + ' pose samples)' + (D.message ? '; ' + D.message : '');
     // the verdict in one or two lines
@@ -871,6 +1065,8 @@
     highlights();
     buildTables();
     buildPairPlots();
+    buildStagePlots();
+    buildJointLoadPlots();
     try {
       buildScene();
     } catch (e) {
@@ -878,6 +1074,7 @@
       return;
     }
     buildTimeline();
+    buildActions();
     buildCameraControls();
     setCamera(hash.camera || 'iso', false);
     if (hash.follow) {
@@ -892,6 +1089,7 @@
     if (hash.zoom === 'min') $('zoom-min').click();
     if (hash.zoom === 'flag') $('zoom-flag').click();
     if (hash.zoom !== 'min' && hash.zoom !== 'flag' || hash.t !== undefined) setTime(hash.t !== undefined ? parseFloat(hash.t) : D.t_start_s);
+    if (hash.noframe) $('frame-events').checked = false;
     if (hash.trails) { $('trails').checked = true; updateView(); }
     if (hash.fit) { fitAll(); updateView(); }
   }
@@ -938,7 +1136,7 @@
     var plSel = $('mc-payload');
     D.separations.forEach(function (s, i) { plSel.appendChild(el('option', { value: String(i) }, s.payload)); });
     var chV = histChart($('chart-mc-sepvel'), 'Separation velocity', 'm/s', '#10b981');
-    var chT = histChart($('chart-mc-tipoff'), 'Tip-off rate relative to the stage', 'deg/s', '#f59e0b');
+    var chT = histChart($('chart-mc-tipoff'), 'Tip-off rate relative to the stage', 'deg/s', '#0d9488');
     var showPayload = function (i) {
       var s = D.separations[i];
       if (!s) return;
@@ -1039,6 +1237,54 @@
       if (Math.abs(px[i] - bg[0]) + Math.abs(px[i + 1] - bg[1]) + Math.abs(px[i + 2] - bg[2]) > 24) n++;
     return { width: w, height: h, non_background: n, fraction: n / (w * h), pixels: px };
   }
+  // at each event, in the default (isometric) view, every body involved is inside the canvas
+  // (its CoG and its collision sphere's centre projected within the viewport, in front of the
+  // camera), and so is each at 20 s into a separation
+  function framingCheck() {
+    var misses = [], checked = 0, v3 = new THREE.Vector3();
+    R.follow = -1;
+    R.actions.forEach(function (a) {
+      [a.t, Math.min(a.t1 - 1, a.t + 20)].forEach(function (t) {
+        setCamera('iso', false);
+        setTime(t);
+        a.bodies.forEach(function (i) {
+          checked++;
+          v3.copy(R.objects[i].pos).project(R.camera);
+          if (!(Math.abs(v3.x) <= 1 && Math.abs(v3.y) <= 1 && v3.z > -1 && v3.z < 1))
+            misses.push(fmtT(t) + ' s ' + D.bodies[i].name + ' (' + a.what + ')');
+        });
+      });
+    });
+    return { events: R.actions.length, body_checks: checked, outside: misses.slice(0, 20), ok: misses.length === 0 };
+  }
+  // the stage and joint-load plots have data, the mode band and the scale bar are drawn
+  function runPlotsCheck() {
+    var n = function (c) { return c ? c.data.datasets.reduce(function (s, d) { return s + d.data.length; }, 0) : 0; };
+    var r = { stage_rate_points: n(R.chStageRate), stage_torque_points: n(R.chStageTorque), modes: (R.modes || []).length,
+              joint_load_payloads: (D.joint_loads || []).length, joint_force_points: n(R.chJlForce),
+              joint_torque_points: n(R.chJlTorque), scale_bar_m: R.scaleBarM,
+              label_overlaps: labelOverlaps() };
+    r.ok = (!D.stage || r.stage_rate_points > 0 && r.stage_torque_points > 0) &&
+           (!r.joint_load_payloads || r.joint_force_points > 0 && r.joint_torque_points > 0) &&
+           r.scale_bar_m > 0 && r.label_overlaps === 0;
+    return r;
+  }
+  function labelOverlaps() {
+    var b = R.labelBoxes || [], n = 0;
+    for (var i = 0; i < b.length; i++)
+      for (var j = i + 1; j < b.length; j++)
+        if (b[i].x0 < b[j].x1 && b[j].x0 < b[i].x1 && b[i].y0 < b[j].y1 && b[j].y0 < b[i].y1) n++;
+    return n;
+  }
+  // every histogram's tick labels differ from each other
+  function histogramLabelsCheck() {
+    var repeats = [];
+    charts.forEach(function (c) {
+      var l = c.data.labels || [];
+      if (c.config.type === 'bar' && l.length && new Set(l).size !== l.length) repeats.push(c.canvas.id);
+    });
+    return { repeated: repeats, ok: repeats.length === 0 };
+  }
   function selftest() {
     var v = { kind: D.kind, checks: {}, errors: [] };
     try {
@@ -1073,6 +1319,8 @@
         var shown = R.objects.filter(function (o) { return o.trail && o.trail.visible && o.trail.geometry.drawRange.count >= 2; }).length;
         v.checks.trails = { expected: moving, shown: shown, ok: shown === moving };
         $('trails').checked = false;
+        v.checks.framing = framingCheck();
+        v.checks.run_plots = runPlotsCheck();
         setCamera(hash.camera || 'iso', false);
         setTime(hash.t !== undefined ? parseFloat(hash.t) : t0);
       }
@@ -1083,7 +1331,7 @@
         points += n;
         if (n === 0) empty.push(c.canvas.id || String(i));
       });
-      var expected = D.kind === 'run' ? (D.pairs.length ? 5 : 2) : (D.summary.sensitivity ? 4 : 3);
+      var expected = D.kind === 'run' ? (D.pairs.length ? 5 : 2) + (D.stage ? 2 : 0) + ((D.joint_loads || []).length ? 2 : 0) : (D.summary.sensitivity ? 4 : 3);
       if (D.kind === 'run' && !D.pairs.length) empty = empty.filter(function (id) { return ['chart-distance', 'chart-velocity', 'chart-flags'].indexOf(id) < 0; });
       v.checks.charts = { charts: charts.length, expected_at_least: expected, points: points, empty: empty, ok: charts.length >= expected && empty.length === 0 };
       if (D.kind === 'campaign' && D.summary.requirements) {
@@ -1092,6 +1340,7 @@
         v.checks.requirements = { verdict: $('mc-req-verdict').textContent, items: items, rows: reqRows,
                                   ok: $('mc-req-verdict').textContent.length > 0 && reqRows === items };
       }
+      if (D.kind === 'campaign') v.checks.histogram_labels = histogramLabelsCheck();
       var rows = document.querySelectorAll('table tbody tr').length;
       v.checks.tables = { rows: rows, ok: rows > 0 };
     } catch (e) {
