@@ -64,7 +64,7 @@ double metric_objective(const MetricSpec& m, double value) {
   return m.kind == WorstMetric::kTipOff ? -value : value;
 }
 
-double metric_value(const Simulation& sim, const MetricSpec& m) {
+double metric_value(const Simulation& sim, const MetricSpec& m, std::vector<std::string>* where) {
   double v = kNaN;
   auto better = [&](double x) {
     // the worse of v and x
@@ -75,7 +75,10 @@ double metric_value(const Simulation& sim, const MetricSpec& m) {
     for (const PairState& p : sim.clearance().pairs()) {
       if (!p.active || !std::isfinite(p.min_surface_m)) continue;
       if (!m.target.empty() && sim.body_name(p.a) + "/" + sim.body_name(p.b) != m.target) continue;
-      if (better(p.min_surface_m)) v = p.min_surface_m;
+      if (better(p.min_surface_m)) {
+        v = p.min_surface_m;
+        if (where) *where = {sim.body_name(p.a), sim.body_name(p.b)};
+      }
     }
     return v;
   }
@@ -84,7 +87,10 @@ double metric_value(const Simulation& sim, const MetricSpec& m) {
     // as sim/requirements.cpp computes them
     const double x = m.kind == WorstMetric::kTipOff ? s.rate_rel_body_radps.norm() * kRadToDeg
                                                     : s.rel_vel_eci_mps.norm();
-    if (better(x)) v = x;
+    if (better(x)) {
+      v = x;
+      if (where) *where = {sim.body_name(s.body)};
+    }
   }
   return v;
 }
@@ -131,7 +137,7 @@ WorstEvaluation evaluate_point(const SearchSpace& space, const MetricSpec& metri
     o.record_joint_loads = false;
     Simulation sim(r.scenario, o);
     sim.run_to_end();
-    e.value = metric_value(sim, metric);
+    e.value = metric_value(sim, metric, &e.where);
     e.status = std::isfinite(e.value) ? (sim.stopped_by_collision() ? "collision" : "ok") : "not_measured";
   } catch (const std::exception& ex) {
     e.status = "numerical_failure";
@@ -148,6 +154,8 @@ namespace {
 struct Job {
   int phase = 0, start = 0;
   std::vector<double> z0;
+  /// The axes searched (the others stay at z0); empty: all.
+  std::vector<size_t> free_axes;
   std::int64_t max_evals = 0;
   std::uint64_t seed = 0;
 };
@@ -160,11 +168,19 @@ struct JobContext {
   std::vector<WorstEvaluation> evals;
 };
 
+// the full point of the free axes' values x (the others at z0)
+std::vector<double> full_point(const Job& job, const double* x, unsigned n) {
+  if (job.free_axes.empty()) return std::vector<double>(x, x + n);
+  std::vector<double> z = job.z0;
+  for (unsigned i = 0; i < n; ++i) z[job.free_axes[i]] = x[i];
+  return z;
+}
+
 double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free
   auto* c = static_cast<JobContext*>(data);
   if (static_cast<std::int64_t>(c->evals.size()) >= c->job->max_evals) return kInfeasibleObjective;
-  WorstEvaluation e = evaluate_point(*c->space, c->opt->metric, std::vector<double>(x, x + n),
+  WorstEvaluation e = evaluate_point(*c->space, c->opt->metric, full_point(*c->job, x, n),
                                      c->opt->base_dir, c->description);
   e.phase = c->job->phase;
   e.start = c->job->start;
@@ -177,14 +193,18 @@ bool use_bobyqa(size_t n, std::int64_t evals) { return n <= 20 && evals >= stati
 
 std::vector<WorstEvaluation> run_job(const SearchSpace& space, const WorstCaseOptions& opt, const Job& job) {
   const auto& axes = space.axes();
-  const unsigned n = static_cast<unsigned>(axes.size());
   JobContext ctx{&space, &opt, &job, worst_case_description(space, opt), {}};
   if (job.max_evals <= 0) return {};
-  std::vector<double> lb(n), ub(n), x = job.z0;
+  // the searched axes: all, or the free ones
+  std::vector<size_t> which = job.free_axes;
+  if (which.empty())
+    for (size_t i = 0; i < axes.size(); ++i) which.push_back(i);
+  const unsigned n = static_cast<unsigned>(which.size());
+  std::vector<double> lb(n), ub(n), x(n);
   for (unsigned i = 0; i < n; ++i) {
-    lb[i] = -axes[i].bound;
-    ub[i] = axes[i].bound;
-    x[i] = std::clamp(x[i], lb[i], ub[i]);
+    lb[i] = -axes[which[i]].bound;
+    ub[i] = axes[which[i]].bound;
+    x[i] = std::clamp(job.z0[which[i]], lb[i], ub[i]);
   }
   nlopt_opt o = nullptr;
   if (job.phase == 0) {
@@ -196,7 +216,7 @@ std::vector<WorstEvaluation> run_job(const SearchSpace& space, const WorstCaseOp
   } else {
     o = nlopt_create(use_bobyqa(n, job.max_evals) ? NLOPT_LN_BOBYQA : NLOPT_LN_SBPLX, n);
     std::vector<double> step(n);
-    for (unsigned i = 0; i < n; ++i) step[i] = 0.25 * axes[i].bound;
+    for (unsigned i = 0; i < n; ++i) step[i] = 0.25 * axes[which[i]].bound;
     nlopt_set_initial_step(o, step.data());
   }
   if (o == nullptr) throw std::runtime_error("mast worst: NLopt could not create the optimizer");
@@ -213,7 +233,7 @@ std::vector<WorstEvaluation> run_job(const SearchSpace& space, const WorstCaseOp
 ojson to_json(const std::vector<WorstEvaluation>& evals) {
   ojson a = ojson::array();
   for (const WorstEvaluation& e : evals)
-    a.push_back({{"p", e.phase}, {"s", e.start}, {"z", e.z},
+    a.push_back({{"p", e.phase}, {"s", e.start}, {"z", e.z}, {"w", e.where},
                  {"v", std::isfinite(e.value) ? ojson(e.value) : ojson(nullptr)},
                  {"f", e.objective}, {"st", e.status}, {"m", e.message}});
   return a;
@@ -230,6 +250,7 @@ std::vector<WorstEvaluation> from_json(const nlohmann::json& a) {
     e.objective = j["f"];
     e.status = j["st"];
     e.message = j["m"];
+    e.where = j["w"].get<std::vector<std::string>>();
     out.push_back(std::move(e));
   }
   return out;
@@ -322,18 +343,28 @@ WorstCaseResult search_worst_case(const SearchSpace& space, const WorstCaseOptio
     j.start = s;
     j.z0 = global[static_cast<size_t>(s)].z0;
     double best = std::numeric_limits<double>::infinity();
+    const WorstEvaluation* at = nullptr;
     for (const WorstEvaluation& e : ev)
       if (e.objective < best) {
         best = e.objective;
-        j.z0 = e.z;
+        at = &e;
       }
+    // the polish moves the values of the bodies that gave the worst value (a pair's two, or
+    // the payload): a few dimensions where a local model works, instead of all of them
+    if (at) {
+      j.z0 = at->z;
+      j.free_axes = space.axes_of(at->where);
+    }
     j.max_evals = budget[static_cast<size_t>(s)] - static_cast<std::int64_t>(ev.size());
     local.push_back(j);
   }
   const auto l = run_jobs(space, opt, local);
-  res.local_algorithm = use_bobyqa(n, local.empty() ? 0 : local[0].max_evals)
-                            ? "NLopt LN_BOBYQA (bound-constrained quadratic model)"
-                            : "NLopt LN_SBPLX (subplex)";
+  const size_t n_local = local.empty() || local[0].free_axes.empty() ? n : local[0].free_axes.size();
+  res.local_algorithm = std::string(use_bobyqa(n_local, local.empty() ? 0 : local[0].max_evals)
+                                        ? "NLopt LN_BOBYQA (bound-constrained quadratic model)"
+                                        : "NLopt LN_SBPLX (subplex)") +
+                        " over the values of the bodies that gave the worst value of each start's "
+                        "global search";
   for (const auto* phase : {&g, &l})
     for (const auto& v : *phase)
       for (const WorstEvaluation& e : v) {

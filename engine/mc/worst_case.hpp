@@ -33,8 +33,10 @@ std::optional<MetricSpec> parse_metric(const std::string& s);
 /// The requirement key of a metric.
 const char* metric_requirement(WorstMetric m);
 /// The metric of a finished run (NaN when nothing was measured: no monitored pair, no
-/// separation, an unknown target): the same arithmetic as sim/requirements.cpp.
-double metric_value(const Simulation& sim, const MetricSpec& m);
+/// separation, an unknown target): the same arithmetic as sim/requirements.cpp. where (if not
+/// null) gets the bodies that gave it (the pair's two, or the payload).
+double metric_value(const Simulation& sim, const MetricSpec& m,
+                    std::vector<std::string>* where = nullptr);
 /// The metric of a runs.csv row (header names), NaN when not measured.
 double metric_value(const std::vector<std::string>& header, const std::vector<std::string>& row,
                     const MetricSpec& m);
@@ -54,6 +56,8 @@ struct WorstEvaluation {
   /// ok | collision | invalid (the file breaks a rule) | numerical_failure | not_measured
   std::string status;
   std::string message;
+  /// The bodies that gave the value (a pair's two, or one payload).
+  std::vector<std::string> where;
 };
 /// The objective of a point that cannot be evaluated.
 constexpr double kInfeasibleObjective = 1e30;

@@ -141,6 +141,14 @@ std::vector<double> SearchSpace::axis_values(const std::vector<double>& z) const
   return v;
 }
 
+std::vector<size_t> SearchSpace::axes_of(const std::vector<std::string>& bodies) const {
+  std::vector<size_t> out;
+  for (size_t i = 0; i < axes_.size(); ++i)
+    for (const std::string& b : bodies)
+      if (body_of(*sc_, axes_[i].body).name == b) out.push_back(i);
+  return out;
+}
+
 std::vector<double> SearchSpace::z_of(const std::map<std::string, double>& drawn) const {
   std::vector<double> z(axes_.size(), 0.0);
   for (size_t i = 0; i < axes_.size(); ++i) {

@@ -47,6 +47,8 @@ class SearchSpace {
   std::string scenario_text(const std::vector<double>& z, const std::string& description) const;
   /// The drawn value of each axis at z (nominal + sigma z, before summing entries).
   std::vector<double> axis_values(const std::vector<double>& z) const;
+  /// The axes of the named bodies (indices, in order); empty when none matches.
+  std::vector<size_t> axes_of(const std::vector<std::string>& bodies) const;
   /// The point of a campaign run: z of each axis from its drawn value (by runs.csv name; a
   /// missing name gives 0, a value drawn by two entries is given to the first), within bounds.
   std::vector<double> z_of(const std::map<std::string, double>& drawn) const;

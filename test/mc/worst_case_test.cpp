@@ -223,6 +223,31 @@ TEST_CASE("mast worst: the worst case file reproduces its value under mast run")
   const std::string trace = test::read_text(dir / "w" / "worst_trace.csv");
   CHECK(std::count(trace.begin(), trace.end(), '\n') == 13);
   CHECK(trace.find("sat_a.f_max_n[0]") != std::string::npos);
+  // --from: the starts begin at a campaign's worst runs for the metric (the first evaluation
+  // of start 0 is the worst run's point)
+  REQUIRE(test::mast_exit_status("mc " + test::sh_quote(sc.string()) + " --runs 4 --seed 9 --threads 2 --out " +
+                                 test::sh_quote((dir / "mc").string())) == 0);
+  const test::CliResult f = test::run_mast("worst " + test::sh_quote(sc.string()) +
+                                               " --metric tip_off --evaluations 6 --threads 2 --from " +
+                                               test::sh_quote((dir / "mc").string()) + " --out " +
+                                               test::sh_quote((dir / "wf").string()),
+                                           dir);
+  REQUIRE(f.status == 0);
+  const nlohmann::json sf = nlohmann::json::parse(test::read_text(dir / "wf" / "worst_summary.json"));
+  CHECK(sf["started_from"].get<std::string>().find("run ") != std::string::npos);
+  const RunsTable mc = read_runs_csv((dir / "mc" / "runs.csv").string());
+  const MetricSpec tip = *parse_metric("tip_off");
+  double mc_worst = 0.0;
+  for (const auto& row : mc.rows) mc_worst = std::max(mc_worst, metric_value(mc.header, row, tip));
+  const RunsTable tr = read_runs_csv((dir / "wf" / "worst_trace.csv").string());
+  REQUIRE(!tr.rows.empty());
+  // the campaign run re-evaluated from its file: the same tip-off within rounding of z
+  CHECK(std::strtod(tr.rows[0][5].c_str(), nullptr) == doctest::Approx(mc_worst).epsilon(1e-6));
+  CHECK(sf["worst_value"].get<double>() >= std::strtod(tr.rows[0][5].c_str(), nullptr));
+  // another scenario's campaign is refused
+  CHECK(test::mast_exit_status("worst " + test::sh_quote((dir / "w" / "worst_case.json").string()) +
+                               " --metric tip_off --evaluations 4 --from " + test::sh_quote((dir / "mc").string()) +
+                               " --out " + test::sh_quote((dir / "wx").string())) == 2);
   // bad input: an unknown metric is a usage error, an unknown target invalid input
   CHECK(test::mast_exit_status("worst " + test::sh_quote(sc.string()) + " --metric speed --evaluations 3") == 64);
   CHECK(test::mast_exit_status("worst " + test::sh_quote(sc.string()) + " --metric tip_off:nobody --evaluations 3 --out " +
