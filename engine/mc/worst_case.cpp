@@ -202,7 +202,7 @@ std::vector<WorstEvaluation> run_job(const SearchSpace& space, const WorstCaseOp
   const unsigned n = static_cast<unsigned>(which.size());
   std::vector<double> lb(n), ub(n), x(n);
   for (unsigned i = 0; i < n; ++i) {
-    lb[i] = -axes[which[i]].bound;
+    lb[i] = axes[which[i]].lower;
     ub[i] = axes[which[i]].bound;
     x[i] = std::clamp(job.z0[which[i]], lb[i], ub[i]);
   }
@@ -219,7 +219,7 @@ std::vector<WorstEvaluation> run_job(const SearchSpace& space, const WorstCaseOp
     for (unsigned i = 0; i < n; ++i) step[i] = 0.25 * axes[which[i]].bound;
     nlopt_set_initial_step(o, step.data());
   }
-  if (o == nullptr) throw std::runtime_error("mast worst: NLopt could not create the optimizer");
+  if (o == nullptr) throw std::runtime_error("NLopt could not create the optimizer");
   nlopt_set_lower_bounds(o, lb.data());
   nlopt_set_upper_bounds(o, ub.data());
   nlopt_set_min_objective(o, nlopt_objective, &ctx);
@@ -277,7 +277,7 @@ std::vector<std::vector<WorstEvaluation>> run_jobs(const SearchSpace& space, con
   while (next < jobs.size() || running > 0) {
     while (running < static_cast<size_t>(opt.threads) && next < jobs.size()) {
       const pid_t pid = fork();
-      if (pid < 0) throw std::runtime_error("mast worst: cannot start a worker process");
+      if (pid < 0) throw std::runtime_error("cannot start a worker process");
       if (pid == 0) {
         int rc = 0;
         try {
@@ -294,12 +294,12 @@ std::vector<std::vector<WorstEvaluation>> run_jobs(const SearchSpace& space, con
     const pid_t done = wait(&status);
     if (done < 0) break;
     --running;
-    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) error = "mast worst: a worker process failed";
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) error = "a worker process failed";
   }
   if (!error.empty()) throw std::runtime_error(error);
   for (size_t j = 0; j < jobs.size(); ++j) {
     std::ifstream in(scratch(j), std::ios::binary);
-    if (!in) throw std::runtime_error("mast worst: a worker left no result");
+    if (!in) throw std::runtime_error("a worker left no result");
     out[j] = from_json(nlohmann::json::parse(in));
     in.close();
     fs::remove(scratch(j));
@@ -311,7 +311,7 @@ std::vector<std::vector<WorstEvaluation>> run_jobs(const SearchSpace& space, con
 
 WorstCaseResult search_worst_case(const SearchSpace& space, const WorstCaseOptions& opt) {
   const size_t n = space.axes().size();
-  if (n == 0) throw std::runtime_error("mast worst: the scenario's dispersions draw nothing to search (no /dispersions, or every sigma is 0)");
+  if (n == 0) throw std::runtime_error("the scenario's dispersions draw nothing to search (no /dispersions, or every sigma is 0)");
   const int starts = std::max(1, opt.starts);
   WorstCaseResult res;
   res.global_algorithm = "NLopt GN_CRS2_LM (controlled random search with local mutation)";
@@ -371,7 +371,7 @@ WorstCaseResult search_worst_case(const SearchSpace& space, const WorstCaseOptio
         res.trace.push_back(e);
         res.trace.back().index = static_cast<std::int64_t>(res.trace.size()) - 1;
       }
-  if (res.trace.empty()) throw std::runtime_error("mast worst: no evaluation was made");
+  if (res.trace.empty()) throw std::runtime_error("no evaluation was made");
   for (size_t i = 1; i < res.trace.size(); ++i)
     if (res.trace[i].objective < res.trace[res.best].objective) res.best = i;
   if (opt.progress) opt.progress(static_cast<std::int64_t>(res.trace.size()), opt.evaluations);

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "core/constants.hpp"
+#include "dynamics/mass_properties.hpp"
 #include "mc/dispersion.hpp"
 
 namespace mast {
@@ -62,6 +63,20 @@ double nominal_value(const Scenario& sc, int b, DispersedParameter p, int c) {
   return 0.0;
 }
 
+// parameters whose values must be >= 0 (times) or > 0 (the others listed)
+bool positive_rule(DispersedParameter p) {
+  switch (p) {
+    case DispersedParameter::kCogBodyM:
+    case DispersedParameter::kPoiKgm2:
+    case DispersedParameter::kAttitudeDeg:
+    case DispersedParameter::kRateBodyDps: return false;
+    default: return true;
+  }
+}
+bool zero_allowed(DispersedParameter p) {
+  return p == DispersedParameter::kTSepS || p == DispersedParameter::kTActS;
+}
+
 // sets element c of the 3-vector at o[key] (written whole from `whole` when absent)
 void set_component(ojson& o, const std::string& key, int c, double v, const Vec3& whole) {
   if (!o.contains(key) || !o[key].is_array() || o[key].size() != 3)
@@ -71,7 +86,7 @@ void set_component(ojson& o, const std::string& key, int c, double v, const Vec3
 
 ojson read_json_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("mast worst: cannot read " + p.string());
+  if (!in) throw std::runtime_error("cannot read " + p.string());
   std::ostringstream s;
   s << in.rdbuf();
   return ojson::parse(s.str());
@@ -116,7 +131,14 @@ SearchSpace::SearchSpace(std::shared_ptr<const Scenario> sc, const std::string& 
         a.nominal = nominal_value(s, b, e.parameter, a.component);
         a.sigma = e.relative ? e.sigma * std::abs(a.nominal) : e.sigma;
         a.bound = e.truncate_sigma > 0.0 ? e.truncate_sigma : 3.0;
+        a.lower = -a.bound;
         a.entry = ei;
+        // the rules a campaign redraws for, as bounds: times >= 0, masses, moments, forces,
+        // strokes and gains > 0 (a draw of the search never breaks them)
+        if (a.sigma > 0.0 && positive_rule(e.parameter)) {
+          const double floor_value = zero_allowed(e.parameter) ? 0.0 : 1e-6 * std::abs(a.nominal);
+          a.lower = std::max(a.lower, (floor_value - a.nominal) / a.sigma);
+        }
         if (a.sigma > 0.0) axes_.push_back(a);
       }
     }
@@ -156,7 +178,7 @@ std::vector<double> SearchSpace::z_of(const std::map<std::string, double>& drawn
     if (a.name.find('#') != std::string::npos) continue;  // a second entry: given to the first
     const auto it = drawn.find(a.name);
     if (it == drawn.end() || !std::isfinite(it->second)) continue;
-    z[i] = std::clamp((it->second - a.nominal) / a.sigma, -a.bound, a.bound);
+    z[i] = std::clamp((it->second - a.nominal) / a.sigma, a.lower, a.bound);
   }
   return z;
 }
@@ -184,6 +206,37 @@ std::string SearchSpace::scenario_text(const std::vector<double>& z,
     auto it = value.find(k);
     if (it == value.end()) it = value.emplace(k, a.nominal).first;
     it->second += a.sigma * z[i];
+  }
+  // a body whose drawn inertia tensor is not physical has its MoI / PoI deviation scaled back
+  // (bisection on the scale) until it is: a campaign redraws such a tensor, the search keeps
+  // its direction
+  std::map<int, bool> inertia_bodies;
+  for (const auto& [k, v] : value)
+    if (std::get<1>(k) == DispersedParameter::kMoiKgm2 || std::get<1>(k) == DispersedParameter::kPoiKgm2)
+      inertia_bodies[std::get<0>(k)] = true;
+  for (const auto& [b, unused] : inertia_bodies) {
+    (void)unused;
+    const Mat3& I0 = body_of(s, b).mass.inertia_cog_kgm2;
+    const Vec3 moi0(I0(0, 0), I0(1, 1), I0(2, 2)), poi0(I0(0, 1), I0(0, 2), I0(1, 2));
+    Vec3 moi = moi0, poi = poi0;
+    for (int c = 0; c < 3; ++c) {
+      auto m = value.find(Key{b, DispersedParameter::kMoiKgm2, c});
+      if (m != value.end()) moi[c] = m->second;
+      auto q = value.find(Key{b, DispersedParameter::kPoiKgm2, c});
+      if (q != value.end()) poi[c] = q->second;
+    }
+    if (inertia_violation(inertia_from_moi_poi(moi, poi)).empty()) continue;
+    double lo = 0.0, hi = 1.0;  // the nominal (0) is physical, the point (1) is not
+    for (int it = 0; it < 60; ++it) {
+      const double t = 0.5 * (lo + hi);
+      (inertia_violation(inertia_from_moi_poi(moi0 + t * (moi - moi0), poi0 + t * (poi - poi0))).empty() ? lo : hi) = t;
+    }
+    for (int c = 0; c < 3; ++c) {
+      auto m = value.find(Key{b, DispersedParameter::kMoiKgm2, c});
+      if (m != value.end()) m->second = moi0[c] + lo * (moi[c] - moi0[c]);
+      auto q = value.find(Key{b, DispersedParameter::kPoiKgm2, c});
+      if (q != value.end()) q->second = poi0[c] + lo * (poi[c] - poi0[c]);
+    }
   }
   auto body_json = [&](int b) -> ojson& {
     return b == 0 ? doc["upper_stage"] : doc["payloads"][static_cast<size_t>(b - 1)];
@@ -246,7 +299,7 @@ std::string SearchSpace::scenario_text(const std::vector<double>& z,
             }
           }
         }
-        if (!done) throw std::runtime_error("mast worst: no separation time to set for " + name);
+        if (!done) throw std::runtime_error("no separation time to set for " + name);
         break;
       }
       case DispersedParameter::kAttitudeDeg: break;

@@ -27,8 +27,10 @@ struct SearchAxis {
   int component = 0;
   /// The loaded value (deg/s for rates, 0 for the attitude rotation), and 1 sigma, absolute.
   double nominal = 0.0, sigma = 0.0;
-  /// The truncation, in sigma.
+  /// The truncation, in sigma: z in [lower, bound], lower = -bound unless the parameter's rule
+  /// (a time >= 0, a mass, moment, force, stroke or gain > 0) cuts it.
   double bound = 3.0;
+  double lower = -3.0;
   /// The dispersion entry (index in /dispersions).
   size_t entry = 0;
 };

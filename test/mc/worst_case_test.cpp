@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include "dynamics/mass_properties.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -115,6 +117,36 @@ TEST_CASE("worst-case space: a point written as a scenario file loads to its val
   CHECK(heavy->payloads[0].mass.mass_kg > sc->payloads[0].mass.mass_kg);
   CHECK(heavy->payloads[0].separation.actuators[0].release_mass_kg ==
         sc->payloads[0].separation.actuators[0].release_mass_kg);
+}
+
+TEST_CASE("worst-case space: the rules of the draws bound the search; an unphysical inertia is scaled back") {
+  nlohmann::json j = nlohmann::json::parse(scenario_json());
+  // a flat sat_a: +15 % on Ixx with -15 % on Iyy and Izz breaks the triangle inequality
+  j["payloads"][0]["moi_kgm2"] = {12.0, 13.0, 1.5};
+  j["payloads"][1]["separation"].erase("t_act_s");  // nano_b's t_act_s is 0: it can only grow
+  const std::string text = j.dump();
+  const auto sc = load(text);
+  const SearchSpace space(sc, text, "");
+  const auto& axes = space.axes();
+  std::vector<double> z(axes.size(), 0.0);
+  size_t xx = 0;
+  for (size_t i = 0; i < axes.size(); ++i) {
+    const SearchAxis& a = axes[i];
+    if (a.name == "nano_b.t_act_s") CHECK(a.lower == 0.0);
+    if (a.name == "sat_a.mass_kg") CHECK(a.lower == -3.0);
+    if (a.name == "sat_a.moi_kgm2.xx") xx = i, z[i] = 3.0;
+    if (a.name == "sat_a.moi_kgm2.yy" || a.name == "sat_a.moi_kgm2.zz") z[i] = -3.0;
+  }
+  const auto d = load(space.scenario_text(z, ""));  // loads: the tensor was made physical
+  const double ixx = d->payloads[0].mass.inertia_cog_kgm2(0, 0);
+  CHECK(ixx > 12.0);
+  CHECK(ixx < axes[xx].nominal + 3.0 * axes[xx].sigma);
+  CHECK(inertia_violation(d->payloads[0].mass.inertia_cog_kgm2).empty());
+  // every axis at its lower end or its upper end at once: still a valid file
+  for (size_t i = 0; i < axes.size(); ++i) z[i] = i % 2 ? axes[i].lower : axes[i].bound;
+  load(space.scenario_text(z, ""));
+  for (size_t i = 0; i < axes.size(); ++i) z[i] = i % 2 ? axes[i].bound : axes[i].lower;
+  load(space.scenario_text(z, ""));
 }
 
 TEST_CASE("worst-case space: a campaign run's draws map back to its point") {
