@@ -1,6 +1,7 @@
 #include "mc/dispersion.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace mast {
@@ -237,14 +238,21 @@ double DrawEngine::normal() {
 }
 
 double DrawEngine::truncated_normal(double k) {
-  for (;;) {
+  for (int attempt = 0; attempt <= kMaxRejections; ++attempt) {
     const double z = normal();
     if (!(k > 0.0) || std::abs(z) <= k) return z;
   }
+  char k_text[32];
+  std::snprintf(k_text, sizeof k_text, "%g", k);
+  throw DispersionError(std::string("truncate_sigma ") + k_text + ": more than " +
+                        std::to_string(kMaxRejections) + " draws in a row fell beyond it");
 }
 
-std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t campaign_seed,
-                                            std::int64_t run, DrawRecord& out) {
+namespace {
+
+// the draws of apply_dispersions; entry is the index of the entry being drawn
+std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaign_seed,
+                                       std::int64_t run, DrawRecord& out, std::size_t& entry) {
   auto d = std::make_shared<Scenario>(sc);
   out = DrawRecord{};
   out.seed = run_seed(campaign_seed, run);
@@ -252,6 +260,7 @@ std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t ca
   std::map<std::string, int> used;
   const double t_end = sc.sim.t_end_s;
   for (size_t ei = 0; ei < sc.dispersions.entries.size(); ++ei) {
+    entry = ei;
     const DispersionEntry& e = sc.dispersions.entries[ei];
     const double k = e.truncate_sigma;
     // sigma in the parameter's unit, relative to the nominal (loaded) value
@@ -401,6 +410,22 @@ std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t ca
     }
   }
   return d;
+}
+
+}  // namespace
+
+std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t campaign_seed,
+                                            std::int64_t run, DrawRecord& out) {
+  std::size_t entry = 0;
+  try {
+    return draw_entries(sc, campaign_seed, run, out, entry);
+  } catch (const DispersionError& err) {
+    // name the entry of the dispersions section that cannot be drawn
+    const DispersionEntry& e = sc.dispersions.entries[entry];
+    throw DispersionError("/dispersions/" + std::to_string(entry) + " (target \"" + e.target +
+                          "\", parameter " + dispersed_parameter_name(e.parameter) +
+                          "): " + err.what());
+  }
 }
 
 }  // namespace mast

@@ -51,7 +51,8 @@ class DrawEngine {
   double uniform();
   /// Standard normal.
   double normal();
-  /// Standard normal resampled (never clamped) until |z| <= k; k <= 0: no truncation.
+  /// Standard normal resampled (never clamped) until |z| <= k; k <= 0: no truncation. Throws
+  /// DispersionError after kMaxRejections draws beyond k (a k far below kMinTruncateSigma).
   double truncated_normal(double k);
 
  private:
@@ -79,6 +80,9 @@ class DispersionError : public std::runtime_error {
 
 /// Most rejections of one draw before DispersionError.
 constexpr int kMaxRejections = 10000;
+/// Smallest truncate_sigma the loader accepts: 8 % of the draws are kept at 0.1, so
+/// kMaxRejections draws in a row beyond it have a probability of ~1e-362.
+constexpr double kMinTruncateSigma = 0.1;
 
 /// The scenario of run `run`: a copy of sc with every dispersion drawn and applied. Records the
 /// drawn values in out (cleared first). Throws DispersionError if a draw keeps breaking its

@@ -1,9 +1,12 @@
 #include "scenario/diagnostics.hpp"
 
+#include "core/printable.hpp"
+
 namespace mast {
 
 std::string format_diagnostic(const Diagnostic& d) {
-  return d.path.empty() ? d.message : d.path + ": " + d.message;
+  // a name or key from the file may hold control characters: never print them raw
+  return printable(d.path.empty() ? d.message : d.path + ": " + d.message);
 }
 
 }  // namespace mast

@@ -13,7 +13,8 @@ struct Diagnostic {
   std::string message;
 };
 
-/// "path: message", or "message" for the whole file.
+/// "path: message", or "message" for the whole file, with control characters escaped
+/// (core/printable.hpp).
 std::string format_diagnostic(const Diagnostic& d);
 
 class Diagnostics {

@@ -3,12 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/frames.hpp"
+#include "scenario/input_file.hpp"
 #include "scenario/json_object.hpp"
+#include "scenario/names.hpp"
 #include "scenario/read_sections.hpp"
 
 namespace mast {
@@ -17,7 +18,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr int kMaxDepth = 64;
 constexpr double kMaxEndTime_s = 1e7;
 constexpr double kMaxSamples = 1e7;
 constexpr double kMaxSteps = 1e8;
@@ -26,147 +26,6 @@ constexpr double kMaxSteps = 1e8;
 constexpr double kMaxMass_kg = 1e9;
 constexpr double kMaxInertia_kgm2 = 1e12;
 constexpr double kMaxBodyLength_m = 1e3;
-// the separation step resolves a cosine spring impulse in at least this many steps
-constexpr double kMinStepsPerImpulse = 10.0;
-
-// --- parsing: a DOM builder with duplicate-key detection and a depth limit ---------------
-
-// escapes a key for a JSON Pointer (RFC 6901): "~" -> "~0", "/" -> "~1"
-std::string pointer_token(const std::string& key) {
-  std::string t;
-  for (char c : key) {
-    if (c == '~')
-      t += "~0";
-    else if (c == '/')
-      t += "~1";
-    else
-      t += c;
-  }
-  return t;
-}
-
-void line_and_column(const std::string& text, std::size_t byte, std::size_t& line,
-                     std::size_t& col) {
-  line = 1;
-  col = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-}
-
-// nlohmann's SAX interface, building the document while it tracks the JSON path of the value
-// being read: duplicate keys are reported with their path, nesting deeper than kMaxDepth and
-// numbers that overflow a double stop the parse with an error instead of a crash
-class DocumentBuilder {
- public:
-  DocumentBuilder(const std::string& text, Diagnostics& diag) : text_(text), diag_(diag) {}
-
-  json& root() { return root_; }
-
-  bool null() { return scalar(json(nullptr)); }
-  bool boolean(bool v) { return scalar(json(v)); }
-  bool number_integer(json::number_integer_t v) { return scalar(json(v)); }
-  bool number_unsigned(json::number_unsigned_t v) { return scalar(json(v)); }
-  bool number_float(json::number_float_t v, const json::string_t&) { return scalar(json(v)); }
-  bool string(json::string_t& v) { return scalar(json(std::move(v))); }
-  bool binary(json::binary_t& v) { return scalar(json::binary(v)); }
-  bool start_object(std::size_t) { return open(json::object()); }
-  bool start_array(std::size_t) { return open(json::array()); }
-  bool end_object() { return close(); }
-  bool end_array() { return close(); }
-  bool key(json::string_t& k) {
-    Frame& f = frames_.back();
-    f.key = k;
-    if (f.container->contains(k)) diag_.add(path(), "duplicate key (each key may appear once)");
-    return true;
-  }
-  bool parse_error(std::size_t position, const std::string& last_token, const json::exception& e) {
-    std::size_t line, col;
-    if (e.id == 406) {
-      // a number that does not fit in a double (nlohmann: "number overflow parsing '1e400'")
-      const std::size_t start =
-          position >= last_token.size() ? position - last_token.size() : 0;
-      line_and_column(text_, start, line, col);
-      diag_.add(path(), "number " + last_token + " is out of range (line " + std::to_string(line) +
-                            ", column " + std::to_string(col) +
-                            "; numbers must fit in a double, |x| < 1.8e308)");
-      return false;
-    }
-    line_and_column(text_, position == 0 ? 0 : position - 1, line, col);
-    std::string what = e.what();
-    auto cut = what.find("syntax error");
-    if (cut == std::string::npos) {
-      // "[json.exception.parse_error.N] parse error at line L, column C: detail"
-      cut = what.find(": ");
-      cut = cut == std::string::npos ? 0 : cut + 2;
-    }
-    diag_.add("", "malformed JSON at line " + std::to_string(line) + ", column " +
-                      std::to_string(col) + ": " + what.substr(cut));
-    return false;
-  }
-
- private:
-  struct Frame {
-    json* container;
-    bool array;
-    std::size_t index;  // index of the element being read, in an array
-    std::string key;    // key of the member being read, in an object
-  };
-
-  // places v where the parser is (root, next array element, or the current key)
-  json* insert(json&& v) {
-    if (frames_.empty()) {
-      root_ = std::move(v);
-      return &root_;
-    }
-    Frame& f = frames_.back();
-    if (f.array) {
-      f.container->push_back(std::move(v));
-      return &f.container->back();
-    }
-    json& slot = (*f.container)[f.key];
-    slot = std::move(v);
-    return &slot;
-  }
-  void next_element() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-  }
-  bool scalar(json&& v) {
-    insert(std::move(v));
-    next_element();
-    return true;
-  }
-  bool open(json&& container) {
-    if (frames_.size() >= static_cast<std::size_t>(kMaxDepth)) {
-      diag_.add(path(), "JSON nesting deeper than " + std::to_string(kMaxDepth) + " levels");
-      return false;
-    }
-    json* slot = insert(std::move(container));
-    frames_.push_back({slot, slot->is_array(), 0, {}});
-    return true;
-  }
-  bool close() {
-    frames_.pop_back();
-    next_element();
-    return true;
-  }
-  std::string path() const {
-    std::string p;
-    for (const Frame& f : frames_)
-      p += "/" + (f.array ? std::to_string(f.index) : pointer_token(f.key));
-    return p;
-  }
-
-  const std::string& text_;
-  Diagnostics& diag_;
-  json root_;
-  std::vector<Frame> frames_;
-};
 
 // --- sections ----------------------------------------------------------------------------
 
@@ -177,98 +36,6 @@ void read_body(JsonObject& o, BodySpec& b) {
   if (o.check_positive("cd", cd) && cd) b.drag.cd = *cd;
   const auto area = o.number("drag_area_m2", false);
   if (o.check_non_negative("drag_area_m2", area) && area) b.drag.area_m2 = *area;
-}
-
-void check_orbit(JsonObject& o, const std::string& key, const CartesianState& s,
-                 const EarthConstants& earth) {
-  const OrbitalElements el = state_to_elements(s, earth.mu_m3ps2);
-  if (!(el.eccentricity < 1.0) || !(el.semi_major_axis_m > 0.0)) {
-    o.error(key, "must be an elliptic orbit (eccentricity " + format_number(el.eccentricity) +
-                     " >= 1)");
-    return;
-  }
-  const double perigee = el.semi_major_axis_m * (1.0 - el.eccentricity);
-  if (perigee <= earth.radius_m) {
-    o.error(key, "perigee is below the Earth's surface (perigee radius " +
-                     format_number(perigee) + " m <= " + format_number(earth.radius_m) + " m)");
-  }
-}
-
-// the initial orbit: classical elements or a Cartesian ECI state
-std::optional<CartesianState> read_orbit(JsonObject& init, const EarthConstants& earth) {
-  const bool has_el = init.has("orbit"), has_xyz = init.has("state_eci");
-  if (has_el == has_xyz) {
-    init.error("", has_el ? "give either orbit or state_eci, not both"
-                          : "needs an initial orbit: orbit (elements) or state_eci");
-    // mark both as known keys; their contents are not checked
-    init.object("orbit", false);
-    init.object("state_eci", false);
-    return std::nullopt;
-  }
-  // the alternative is a known key of this object too (for the unknown-key message)
-  init.object(has_xyz ? "orbit" : "state_eci", false);
-  if (has_xyz) {
-    JsonObject s = init.object("state_eci", true);
-    const auto pos = s.vec3("pos_m", true);
-    const auto vel = s.vec3("vel_mps", true);
-    s.finish();
-    if (!pos || !vel) return std::nullopt;
-    if (pos->norm() <= earth.radius_m) {
-      s.error("pos_m", "is inside the Earth (|pos_m| = " + format_number(pos->norm()) +
-                           " m <= radius " + format_number(earth.radius_m) + " m)");
-      return std::nullopt;
-    }
-    const CartesianState cs{*pos, *vel};
-    check_orbit(init, "state_eci", cs, earth);
-    return cs;
-  }
-  JsonObject o = init.object("orbit", true);
-  if (!o.valid()) return std::nullopt;
-  OrbitalElements el;
-  bool ok = true;
-  const auto alt = o.number("altitude_m", false);
-  const auto sma = o.number("semi_major_axis_m", false);
-  if (alt.has_value() == sma.has_value()) {
-    o.error("", "give exactly one of altitude_m and semi_major_axis_m");
-    ok = false;
-  } else {
-    el.semi_major_axis_m = sma ? *sma : earth.radius_m + *alt;
-    if (sma) {
-      if (!o.check_positive("semi_major_axis_m", sma)) ok = false;
-    } else if (!(el.semi_major_axis_m > 0.0)) {
-      o.error("altitude_m", "must be > -" + format_number(earth.radius_m) +
-                                " m, the Earth's radius (got " + format_number(*alt) + ")");
-      ok = false;
-    }
-  }
-  const auto ecc = o.number("eccentricity", false);
-  if (ecc && !(*ecc >= 0.0 && *ecc < 1.0)) {
-    o.error("eccentricity", "must be in [0, 1) (got " + format_number(*ecc) + ")");
-    ok = false;
-  }
-  el.eccentricity = ecc.value_or(0.0);
-  const auto inc = o.number("inclination_deg", true);
-  if (!o.check_range("inclination_deg", inc, 0.0, 180.0) || !inc) ok = false;
-  el.inclination_rad = inc.value_or(0.0) * kDegToRad;
-  el.raan_rad = o.number_or("raan_deg", 0.0) * kDegToRad;
-  el.arg_perigee_rad = o.number_or("arg_perigee_deg", 0.0) * kDegToRad;
-  const auto nu = o.number("true_anomaly_deg", false);
-  const auto u = o.number("arg_latitude_deg", false);
-  if (nu && u) {
-    o.error("", "give at most one of true_anomaly_deg and arg_latitude_deg");
-    ok = false;
-  }
-  el.true_anomaly_rad = nu ? *nu * kDegToRad
-                           : (u ? *u * kDegToRad - el.arg_perigee_rad : 0.0);
-  o.finish();
-  if (!ok) return std::nullopt;
-  const double perigee = el.semi_major_axis_m * (1.0 - el.eccentricity);
-  if (perigee <= earth.radius_m) {
-    o.error("", "perigee is below the Earth's surface (perigee radius " + format_number(perigee) +
-                    " m <= " + format_number(earth.radius_m) + " m)");
-    return std::nullopt;
-  }
-  return elements_to_state(el, earth.mu_m3ps2);
 }
 
 void read_simulation(JsonObject& o, SimulationSpec& sim) {
@@ -350,8 +117,9 @@ void read_simulation(JsonObject& o, SimulationSpec& sim) {
 }
 
 void read_upper_stage(JsonObject& o, UpperStageSpec& us, const EarthConstants& earth) {
-  us.name = o.string("name", false).value_or("upper_stage");
-  if (us.name.empty()) o.error("name", "must not be empty");
+  const auto name = o.string("name", false);
+  check_body_name(o, "name", name);
+  us.name = name.value_or("upper_stage");
   read_body(o, us);
   if (const auto axis = o.vec3("longitudinal_axis_body", false)) {
     if (!(axis->norm() > 1e-9))
@@ -362,7 +130,7 @@ void read_upper_stage(JsonObject& o, UpperStageSpec& us, const EarthConstants& e
   detail::read_modules(o, us);
   JsonObject init = o.object("initial", true);
   if (init.valid()) {
-    if (auto s = read_orbit(init, earth)) us.initial_eci = *s;
+    if (auto s = detail::read_orbit(init, earth)) us.initial_eci = *s;
     JsonObject att = init.object("attitude", false);
     if (const auto frame = att.string("frame", false)) {
       if (*frame == "eci")
@@ -389,7 +157,7 @@ void read_upper_stage(JsonObject& o, UpperStageSpec& us, const EarthConstants& e
 bool read_payload(JsonObject& o, PayloadSpec& p, const Scenario& sc,
                   const detail::RoutingTable& routes) {
   const auto name = o.string("name", true);
-  if (name && name->empty()) o.error("name", "must not be empty");
+  check_body_name(o, "name", name);
   p.name = name.value_or("");
   read_body(o, p);
   auto route = routes.payloads.find(p.name);
@@ -505,17 +273,6 @@ bool parse_utc_epoch(const std::string& e, double& julian_date_utc) {
   return true;
 }
 
-bool parse_json_checked(const std::string& text, const std::string& prefix, Diagnostics& diag,
-                        json& out) {
-  Diagnostics local;
-  DocumentBuilder doc(text, local);
-  const bool parsed = json::sax_parse(text, &doc);
-  for (const Diagnostic& d : local.items()) diag.add(prefix + d.path, d.message);
-  if (!parsed || !local.empty()) return false;
-  out = std::move(doc.root());
-  return true;
-}
-
 void read_mass_properties(JsonObject& o, MassProperties& mp) {
   const auto mass = o.number("mass_kg", true);
   if (o.check_positive("mass_kg", mass) && mass) {
@@ -567,13 +324,12 @@ void read_mass_properties(JsonObject& o, MassProperties& mp) {
 LoadResult load_scenario_text(const std::string& text, const std::string& base_dir) {
   Diagnostics diag;
   LoadResult result;
-  DocumentBuilder doc(text, diag);
-  if (!json::sax_parse(text, &doc)) {
+  json root;
+  if (!detail::parse_document(text, diag, root)) {
     // a syntax error, too deep a nesting or a number out of range: no document to check
     result.errors = diag.items();
     return result;
   }
-  const json& root = doc.root();
   if (!root.is_object()) {
     result.errors.push_back(
         {"", std::string("the scenario must be a JSON object { ... } (got ") +
@@ -591,7 +347,7 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
   if (version && *version != 1)
     top.error("schema_version", "must be 1 (got " + std::to_string(*version) + ")");
   const auto name = top.string("name", true);
-  if (name && name->empty()) top.error("name", "must not be empty");
+  check_name(top, "name", name, kMaxScenarioNameChars);
   sc->name = name.value_or("");
   sc->description = top.string("description", false).value_or("");
 
@@ -648,25 +404,21 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
     auto [it, inserted] = names.emplace(n, "at " + path);
     if (!inserted) diag.add(path, "duplicate body name \"" + n + "\" (also " + it->second + ")");
   }
-  // the separation step must resolve every cosine impulse (a step of 100 s during an impulse
-  // of 0.1 s would push the payload with the full force for the whole step)
-  const double sep_dt = sc->sim.step.separation_dt_s;
-  for (size_t i = 0; i < sc->payloads.size() && diag.empty(); ++i) {
-    const auto& acts = sc->payloads[i].separation.actuators;
-    for (size_t k = 0; k < acts.size(); ++k) {
-      if (acts[k].model != ActuatorModel::kCosine ||
-          !(acts[k].t_impulse_s < kMinStepsPerImpulse * sep_dt))
-        continue;
-      diag.add("/simulation/step/separation_dt_s",
-               "must resolve every spring impulse in at least " +
-                   format_number(kMinStepsPerImpulse) + " steps: " + format_number(sep_dt) +
-                   " s is too long for the " + format_number(acts[k].t_impulse_s) +
-                   " s impulse of /payloads/" + std::to_string(i) + "/separation/actuators/" +
-                   std::to_string(k) + " (use <= " +
-                   format_number(acts[k].t_impulse_s / kMinStepsPerImpulse) + " s)");
-      break;
-    }
+  // a dispenser slot holds one CubeSat (two without shapes would pass the overlap check)
+  std::map<std::pair<std::string, int>, size_t> slots;
+  for (size_t i = 0; i < sc->payloads.size(); ++i) {
+    const PayloadSpec& p = sc->payloads[i];
+    if (p.dispenser.empty()) continue;
+    auto [it, inserted] = slots.emplace(std::make_pair(p.dispenser, p.slot), i);
+    if (!inserted)
+      diag.add("/payloads/" + std::to_string(i) + "/dispenser/slot",
+               "slot " + std::to_string(p.slot) + " of dispenser \"" + p.dispenser +
+                   "\" holds payload \"" + sc->payloads[it->second].name + "\" already (/payloads/" +
+                   std::to_string(it->second) + "); a slot holds one CubeSat");
   }
+  // the separation step must resolve every spring (cosine impulse, stroke)
+  if (diag.empty()) detail::check_step_resolves_actuators(*sc, diag);
+  if (diag.empty()) detail::check_work_bounds(*sc, diag);
   // geometry at t = 0, once everything else is consistent
   if (diag.empty()) detail::check_overlaps(*sc, diag);
   if (!diag.empty()) {
@@ -679,44 +431,38 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
 
 LoadResult load_scenario_file(const std::string& path) {
   LoadResult result;
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (status.type() == std::filesystem::file_type::not_found) {
-    result.errors.push_back({"", "cannot open scenario file " + path + ": no such file"});
+  InputFile f = read_input_file(path, kMaxScenarioBytes);
+  std::string why;
+  switch (f.problem) {
+    case InputFileProblem::kNone:
+      break;
+    case InputFileProblem::kMissing:
+      why = "cannot open scenario file " + path + ": no such file";
+      break;
+    case InputFileProblem::kDirectory:
+      why = "cannot read scenario file " + path + ": it is a directory";
+      break;
+    case InputFileProblem::kNotRegular:
+      why = "cannot read scenario file " + path + ": it is " + f.detail +
+            ", not a regular file (give the path of a JSON file)";
+      break;
+    case InputFileProblem::kUnreadable:
+      why = "cannot open scenario file " + path + ": " + f.detail;
+      break;
+    case InputFileProblem::kTooLarge:
+      why = "scenario file " + path + " is too large (more than " +
+            std::to_string(kMaxScenarioBytes) + " bytes)";
+      break;
+    case InputFileProblem::kReadError:
+      why = "cannot read scenario file " + path + ": " + f.detail;
+      break;
+  }
+  if (!why.empty()) {
+    result.errors.push_back({"", why});
     return result;
   }
-  if (ec) {
-    result.errors.push_back({"", "cannot open scenario file " + path + ": " + ec.message()});
-    return result;
-  }
-  if (std::filesystem::is_directory(status)) {
-    result.errors.push_back({"", "cannot read scenario file " + path + ": it is a directory"});
-    return result;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    result.errors.push_back({"", "cannot open scenario file " + path + ": permission denied or "
-                                 "not readable"});
-    return result;
-  }
-  // read at most one byte past the limit, so that a device or pipe cannot stream forever
-  std::string text;
-  char buf[1 << 16];
-  while (in && text.size() <= kMaxScenarioBytes) {
-    in.read(buf, sizeof buf);
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-  }
-  if (text.size() > kMaxScenarioBytes) {
-    result.errors.push_back({"", "scenario file " + path + " is too large (more than " +
-                                     std::to_string(kMaxScenarioBytes) + " bytes)"});
-    return result;
-  }
-  if (in.bad()) {
-    result.errors.push_back({"", "cannot read scenario file " + path});
-    return result;
-  }
-  result = load_scenario_text(text, std::filesystem::path(path).parent_path().string());
-  result.text = std::move(text);
+  result = load_scenario_text(f.text, std::filesystem::path(path).parent_path().string());
+  result.text = std::move(f.text);
   return result;
 }
 

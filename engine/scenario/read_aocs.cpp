@@ -2,11 +2,10 @@
 // orbit timelines, inline or in a file of its own.
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "scenario/input_file.hpp"
 #include "scenario/load_scenario.hpp"
 #include "scenario/read_sections.hpp"
 
@@ -177,27 +176,27 @@ void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir) {
     return;
   }
   const std::string path = (base_dir.empty() || (*file)[0] == '/') ? *file : base_dir + "/" + *file;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    o.error("file", "the AOCS file " + path + " is a directory");
-    return;
+  const InputFile in = read_input_file(path, kMaxScenarioBytes);
+  switch (in.problem) {
+    case InputFileProblem::kNone:
+      break;
+    case InputFileProblem::kDirectory:
+      o.error("file", "the AOCS file " + path + " is a directory");
+      return;
+    case InputFileProblem::kNotRegular:
+      o.error("file", "the AOCS file " + path + " is " + in.detail + ", not a regular file");
+      return;
+    case InputFileProblem::kTooLarge:
+      o.error("file", "the AOCS file " + path + " is too large (more than " +
+                          std::to_string(kMaxScenarioBytes) + " bytes)");
+      return;
+    case InputFileProblem::kMissing:
+    case InputFileProblem::kUnreadable:
+    case InputFileProblem::kReadError:
+      o.error("file", "cannot open the AOCS file " + path + ": " + in.detail);
+      return;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    o.error("file", "cannot open the AOCS file " + path);
-    return;
-  }
-  std::string text;
-  char buf[1 << 16];
-  while (in && text.size() <= kMaxScenarioBytes) {
-    in.read(buf, sizeof buf);
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-  }
-  if (text.size() > kMaxScenarioBytes) {
-    o.error("file", "the AOCS file " + path + " is too large (more than " +
-                        std::to_string(kMaxScenarioBytes) + " bytes)");
-    return;
-  }
+  const std::string& text = in.text;
   json doc;
   if (!parse_json_checked(text, "/aocs/file:" + *file, diag, doc)) return;
   // errors in the file are reported as /aocs/file:<name>/<path in the file>

@@ -42,7 +42,13 @@ void read_dispersions(JsonObject& top, Scenario& sc) {
       ok = false;
     }
     const auto k = o.number("truncate_sigma", false);
-    if (!o.check_positive("truncate_sigma", k)) ok = false;
+    if (k && !(*k >= kMinTruncateSigma)) {
+      // P(|z| <= k) is about 0.8 k for a small k: a tiny k would resample for ever
+      o.error("truncate_sigma", "must be >= " + format_number(kMinTruncateSigma) +
+                                    " (got " + format_number(*k) + "): only a fraction " +
+                                    "P(|z| <= k) ~ 0.8 k of the draws would be kept");
+      ok = false;
+    }
     e.truncate_sigma = k.value_or(0.0);
     o.finish();
     if (!ok) continue;

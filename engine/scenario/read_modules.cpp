@@ -5,6 +5,7 @@
 
 #include "scenario/assembly.hpp"
 #include "scenario/load_scenario.hpp"
+#include "scenario/names.hpp"
 #include "scenario/read_sections.hpp"
 
 namespace mast::detail {
@@ -75,7 +76,7 @@ void read_shape(JsonObject& o, Shape& s) {
 
 void read_point(JsonObject& o, AttachmentPointSpec& p) {
   const auto name = o.string("name", true);
-  if (name && name->empty()) o.error("name", "must not be empty");
+  check_name(o, "name", name);
   p.name = name.value_or("");
   p.pos_m = o.vec3("pos_m", true).value_or(Vec3::Zero());
   if (const auto n = o.vec3("normal", true)) {
@@ -127,7 +128,7 @@ void read_modules(JsonObject& us_obj, UpperStageSpec& us) {
     ModuleSpec m;
     if (o.valid()) {
       const auto name = o.string("name", true);
-      if (name && name->empty()) o.error("name", "must not be empty");
+      check_name(o, "name", name);
       m.name = name.value_or("");
       if (!m.name.empty() && !names.emplace(m.name, i).second)
         o.error("name", "duplicate module name \"" + m.name + "\"");

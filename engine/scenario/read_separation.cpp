@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "scenario/names.hpp"
 #include "scenario/read_sections.hpp"
 
 namespace mast::detail {
@@ -185,7 +186,7 @@ void read_dispensers(const json* arr, Diagnostics& diag, const RoutingTable& rou
     DispenserSpec d;
     if (o.valid()) {
       const auto name = o.string("name", true);
-      if (name && name->empty()) o.error("name", "must not be empty");
+      check_name(o, "name", name);
       d.name = name.value_or("");
       if (!d.name.empty() && !names.emplace(d.name, i).second)
         o.error("name", "duplicate dispenser name \"" + d.name + "\"");
@@ -316,7 +317,9 @@ void read_sequences(const json* arr, Diagnostics& diag, Scenario& sc,
       const std::string path = "/separation_sequences/" + std::to_string(i);
       JsonObject o((*arr)[i], path, diag);
       if (!o.valid()) continue;
-      const std::string name = o.string("name", true).value_or("");
+      const auto name_read = o.string("name", true);
+      if (name_read && !name_read->empty()) check_name(o, "name", name_read);  // "" is "#i"
+      const std::string name = name_read.value_or("");
       const auto kind = o.string("kind", true);
       const bool sequential = kind && *kind == "sequential";
       const bool simultaneous = kind && *kind == "simultaneous";

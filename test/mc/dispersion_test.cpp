@@ -87,7 +87,7 @@ TEST_CASE("dispersions: loader section and its errors with JSON paths") {
                   "/dispersions/0/sigma", "must be >= 0"));
   CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg", "sigma": 1,
                                    "truncate_sigma": 0}])"),
-                  "/dispersions/0/truncate_sigma", "must be > 0"));
+                  "/dispersions/0/truncate_sigma", "must be >= 0.1 (got 0)"));
   CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg"}])"),
                   "/dispersions/0/sigma", "is required"));
   CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg", "sigma": 1,

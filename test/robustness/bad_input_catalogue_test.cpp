@@ -7,6 +7,7 @@
 // fuzzer's seed corpus takes them, see `make fuzz`).
 
 #include <doctest/doctest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -81,6 +82,12 @@ BadInput raw(std::string name, std::function<std::string()> text, std::string pa
   return {std::move(name), std::move(text), std::move(path), std::move(fragment), ""};
 }
 
+// a FIFO that no process writes to (made by the catalogue test): a scenario or AOCS file that
+// is one would block a plain open() for ever
+std::string fifo_path() {
+  return (fs::path(MAST_BINARY_DIR) / "test_tmp" / "robustness" / "catalogue_fifo").string();
+}
+
 std::vector<BadInput> catalogue() {
   std::vector<BadInput> c;
   // --- not JSON, or not a scenario file at all ---------------------------------------------
@@ -139,9 +146,12 @@ std::vector<BadInput> catalogue() {
                   "the scenario must be a JSON object { ... } (got an array)"));
   c.push_back({"directory", nullptr, "", "it is a directory", "<dir>"});
   c.push_back({"missing_file", nullptr, "", "no such file", "<missing>"});
-  c.push_back({"dev_null", nullptr, "", "malformed JSON", "/dev/null"});
-  c.push_back({"dev_zero_endless", nullptr, "", "is too large (more than 67108864 bytes)",
+  // not regular files: refused before a byte is read (a FIFO without a writer would block the
+  // open for ever; /dev/zero would stream)
+  c.push_back({"dev_null", nullptr, "", "it is a character device, not a regular file", "/dev/null"});
+  c.push_back({"dev_zero_endless", nullptr, "", "it is a character device, not a regular file",
                "/dev/zero"});
+  c.push_back({"fifo_without_writer", nullptr, "", "it is a FIFO, not a regular file", "<fifo>"});
 
   // --- types, missing and unknown keys -----------------------------------------------------
   c.push_back(mutation("schema_version_string", [](json& j) { j["schema_version"] = "1"; },
@@ -324,6 +334,23 @@ std::vector<BadInput> catalogue() {
                          j.erase("separation_sequences");
                        },
                        "/payloads", "holds 10000 payloads; at most 1000 are allowed"));
+  c.push_back(mutation("thousand_payloads_of_64_spheres", [](json& j) {
+                         // within the per-body limits, but 2e9 pairs of shapes to compare
+                         json flier = j["payloads"][5];
+                         flier["shapes"] = json::array();
+                         for (int k = 0; k < 64; ++k)
+                           flier["shapes"].push_back({{"type", "sphere"}, {"radius_m", 0.05},
+                                                      {"pos_m", {0.1 * (k % 4), 0.1 * (k / 4 % 4), 0.1 * (k / 16)}}});
+                         j["payloads"] = json::array();
+                         for (int i = 0; i < 1000; ++i) {
+                           json p = flier;
+                           p["name"] = "flier_" + std::to_string(i);
+                           p["initial_lvlh"]["pos_m"] = {0, 0, -20.0 - i};
+                           j["payloads"].push_back(p);
+                         }
+                         j.erase("separation_sequences");
+                       },
+                       "/payloads", "pairs of shapes (at most 1000000 are allowed"));
   c.push_back(mutation("too_many_shapes", [](json& j) {
                          json shapes = json::array();
                          for (int i = 0; i < 100; ++i)
@@ -338,6 +365,64 @@ std::vector<BadInput> catalogue() {
                        "/aocs/file", "the AOCS file /tmp is a directory"));
   c.push_back(mutation("aocs_file_missing", [](json& j) { j["aocs"] = {{"file", "no_such_aocs.json"}}; },
                        "/aocs/file", "cannot open the AOCS file"));
+  c.push_back(mutation("aocs_file_fifo", [](json& j) { j["aocs"] = {{"file", fifo_path()}}; },
+                       "/aocs/file", "is a FIFO, not a regular file"));
+
+  // --- names (issue 19: they become runs.csv column names and fill every output row) ------
+  c.push_back(mutation("body_name_comma", [](json& j) { j["payloads"][0]["name"] = "a,b"; },
+                       "/payloads/0/name",
+                       "a body name may hold only ASCII letters, digits, '_' and '-' (got \"a,b\""));
+  c.push_back(mutation("body_name_semicolon", [](json& j) { j["payloads"][1]["name"] = "a;b"; },
+                       "/payloads/1/name", "a body name may hold only ASCII letters"));
+  c.push_back(mutation("body_name_slash", [](json& j) { j["upper_stage"]["name"] = "upper_stage/x"; },
+                       "/upper_stage/name", "character 12 \"/\""));
+  c.push_back(mutation("body_name_dot", [](json& j) { j["payloads"][4]["name"] = "x.mass_kg"; },
+                       "/payloads/4/name", "a body name may hold only ASCII letters"));
+  c.push_back(mutation("body_name_space", [](json& j) { j["payloads"][4]["name"] = "free flier"; },
+                       "/payloads/4/name", "a body name may hold only ASCII letters"));
+  c.push_back(mutation("body_name_newline",
+                       [](json& j) { j["payloads"][0]["name"] = "evil\nfake.json: /x: injected"; },
+                       "/payloads/0/name", "(got \"evil\\nfake.json: /x: injected\""));
+  c.push_back(mutation("body_name_one_megabyte",
+                       [](json& j) { j["payloads"][0]["name"] = std::string(1 << 20, 'n'); },
+                       "/payloads/0/name", "must be at most 64 characters long (got 1048576"));
+  c.push_back(mutation("scenario_name_too_long", [](json& j) { j["name"] = std::string(129, 's'); },
+                       "/name", "must be at most 128 characters long (got 129"));
+  c.push_back(mutation("scenario_name_escape_code", [](json& j) { j["name"] = "demo\x1b[2J"; },
+                       "/name", "must not hold control characters (got \"demo\\e[2J\")"));
+  c.push_back(mutation("dispenser_name_too_long", [](json& j) {
+                         j["dispensers"][0]["name"] = std::string(65, 'd');
+                       },
+                       "/dispensers/0/name", "must be at most 64 characters long (got 65"));
+  c.push_back(mutation("two_cubesats_one_slot",
+                       [](json& j) { j["payloads"][3]["dispenser"]["slot"] = 0; },
+                       "/payloads/3/dispenser/slot",
+                       "slot 0 of dispenser \"dispenser_a\" holds payload \"cubesat_1\" already"));
+
+  // --- springs the separation step cannot resolve (issue 19: the energy was lost) -----------
+  c.push_back(mutation("stroke_within_one_step", [](json& j) {
+                         json& a = j["payloads"][1]["separation"]["actuators"][0];
+                         a["f_k_n"] = 1e8;
+                         a["k_npm"] = 0;
+                         a["stroke_m"] = 0.1;
+                       },
+                       "/simulation/step/separation_dt_s",
+                       "must resolve every stroke in at least 10 steps: 0.001 s is too long: the "
+                       "stroke of /payloads/1/separation/actuators/0 ends after"));
+  c.push_back(mutation("stroke_force_1e300", [](json& j) {
+                         json& a = j["payloads"][1]["separation"]["actuators"][0];
+                         a["f_k_n"] = 1e300;
+                         a["k_npm"] = 0;
+                       },
+                       "/payloads/1/separation/actuators/0/f_k_n", "is too stiff to resolve"));
+
+  // --- dispersion bounds -------------------------------------------------------------------
+  c.push_back(mutation("truncate_sigma_tiny", [](json& j) {
+                         j["dispersions"] = json::array({{{"target", "*"}, {"parameter", "mass_kg"},
+                                                          {"sigma", 0.01}, {"relative", true},
+                                                          {"truncate_sigma", 1e-300}}});
+                       },
+                       "/dispersions/0/truncate_sigma", "must be >= 0.1 (got 1e-300)"));
   return c;
 }
 
@@ -367,6 +452,8 @@ bool sanitizer_report(const std::string& err) {
 TEST_CASE("bad-input catalogue: every case exits 2 with its JSON path and message") {
   const fs::path dir = fresh_dir("robustness/catalogue");
   fs::create_directories(dir / "a_directory.json");
+  fs::remove(fifo_path());
+  REQUIRE(mkfifo(fifo_path().c_str(), 0600) == 0);
   const std::vector<BadInput> cases = catalogue();
   CHECK(cases.size() >= 40);
   MESSAGE("bad-input catalogue: " << cases.size() << " cases");
@@ -380,6 +467,8 @@ TEST_CASE("bad-input catalogue: every case exits 2 with its JSON path and messag
       file = (dir / "a_directory.json").string();
     else if (c.special == "<missing>")
       file = (dir / "no_such_file.json").string();
+    else if (c.special == "<fifo>")
+      file = fifo_path();
     else if (!c.special.empty())
       file = c.special;
     else {

@@ -335,12 +335,29 @@ TEST_CASE("loader: files that cannot be read") {
     REQUIRE(r.errors.size() == 1);
     CHECK(r.errors[0].message.find("is a directory") != std::string::npos);
   }
-  SUBCASE("an endless device is cut at the size limit, not read forever") {
+  SUBCASE("an endless device is refused before a byte is read: only regular files are read") {
     if (!std::filesystem::exists("/dev/zero")) return;
     const LoadResult r = mast::load_scenario_file("/dev/zero");
     CHECK_FALSE(r.ok());
     REQUIRE(r.errors.size() == 1);
-    CHECK(r.errors[0].message.find("too large") != std::string::npos);
+    CHECK(r.errors[0].message.find("it is a character device, not a regular file") !=
+          std::string::npos);
+  }
+  SUBCASE("a file larger than the limit is refused") {
+    const std::filesystem::path dir = std::filesystem::path(MAST_BINARY_DIR) / "test_tmp";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / "loader_too_large.json").string();
+    std::filesystem::remove(path);
+    {
+      std::ofstream f(path, std::ios::binary);
+      f << ' ';
+    }
+    std::filesystem::resize_file(path, mast::kMaxScenarioBytes + 1);  // sparse
+    const LoadResult r = mast::load_scenario_file(path);
+    CHECK_FALSE(r.ok());
+    REQUIRE(r.errors.size() == 1);
+    CHECK(r.errors[0].message.find("too large (more than 67108864 bytes)") != std::string::npos);
+    std::filesystem::remove(path);
   }
   SUBCASE("a file's text is loaded like the same text") {
     const std::filesystem::path dir = std::filesystem::path(MAST_BINARY_DIR) / "test_tmp";

@@ -205,17 +205,22 @@ TEST_CASE("load_separation: separation step keys and gravity none") {
   });
   CHECK(lo.sim.step.separation_dt_s == 1e-5);
   CHECK(lo.sim.step.pre_separation_window_s == 0.0);
-  // (0.1 s resolves cosine impulses of 1 s or more: the base's cosine springs made soft, k = 1 N/m)
+  // (0.1 s resolves cosine impulses and strokes of 1 s or more: the base's cosine springs made
+  // soft, k = 1 N/m, and its stroke springs weak, 0.01 N over 0.05 m: 20 s)
   const mast::Scenario hi = load_ok([](json& j) {
     step(j)["separation_dt_s"] = 0.1;
     step(j)["pre_separation_window_s"] = 60;
     for (auto& p : j["payloads"])
       if (p.contains("separation") && p["separation"].contains("actuators"))
-        for (auto& a : p["separation"]["actuators"])
+        for (auto& a : p["separation"]["actuators"]) {
           if (a.value("model", "cosine") == "cosine") {
             a["k_npm"] = 1;
             a.erase("t_impulse_s");
+          } else {
+            a["f_k_n"] = 0.01;
+            a["k_npm"] = 0;
           }
+        }
   });
   CHECK(hi.sim.step.separation_dt_s == 0.1);
   CHECK(hi.sim.step.pre_separation_window_s == 60.0);
