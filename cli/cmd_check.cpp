@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "commands.hpp"
+#include "core/printable.hpp"
 #include "scenario/assembly.hpp"
 #include "scenario/load_scenario.hpp"
 
@@ -28,8 +29,8 @@ bool parse_positive(const std::string& s, double& out) {
 
 void print_load_errors(const std::string& source, const std::vector<Diagnostic>& errors) {
   for (const Diagnostic& d : errors)
-    std::fprintf(stderr, "%s: %s\n", source.c_str(), format_diagnostic(d).c_str());
-  std::fprintf(stderr, "%s: %zu error%s\n", source.c_str(), errors.size(),
+    std::fprintf(stderr, "%s: %s\n", printable(source).c_str(), format_diagnostic(d).c_str());
+  std::fprintf(stderr, "%s: %zu error%s\n", printable(source).c_str(), errors.size(),
                errors.size() == 1 ? "" : "s");
 }
 

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "core/printable.hpp"
 #include "core/errors.hpp"
 #include "mc_mpi.hpp"
 #include "out_dir.hpp"
@@ -78,8 +79,8 @@ constexpr const char* kReplayHelp =
     "and run.csv (the header and the run's row, equal to row K of DIR/runs.csv), in DIR2\n"
     "(default DIR/replay_K). A DIR2 that holds outputs already is refused unless --force.\n"
     "\n"
-    "exit status: 0 done, 2 invalid input (campaign or scenario unreadable or changed),\n"
-    "3 numerical failure, 64 usage error\n";
+    "exit status: 0 done, 2 invalid input (campaign or scenario unreadable or changed, or K\n"
+    "outside the campaign's run range), 3 numerical failure, 64 usage error\n";
 
 constexpr const char* kMergeHelp =
     "usage: mast merge DIR1 DIR2 ... --out DIR [--force]\n"
@@ -120,6 +121,9 @@ std::shared_ptr<const Scenario> load_with_digest(const std::string& path, std::s
 // SIGINT / SIGTERM during a campaign: a stop request (the campaign winds down); a second one
 // stops at once
 volatile std::sig_atomic_t g_stop = 0;
+// the process that installed the handlers: a forked worker inherits them, and must not print
+// the notice when the parent ends it (on an I/O error, for instance)
+pid_t g_main_pid = 0;
 
 extern "C" void on_stop_signal(int sig) {
   if (g_stop) {
@@ -128,6 +132,7 @@ extern "C" void on_stop_signal(int sig) {
     return;
   }
   g_stop = 1;
+  if (getpid() != g_main_pid) return;
   static const char msg[] =
       "\nmast mc: interrupted; finishing the runs in progress (signal again to stop at once)\n";
   const ssize_t ignored = write(2, msg, sizeof msg - 1);
@@ -135,6 +140,7 @@ extern "C" void on_stop_signal(int sig) {
 }
 
 void install_stop_handlers() {
+  g_main_pid = getpid();
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -177,7 +183,7 @@ int cmd_mc(const std::vector<std::string>& args) {
   bool resume = false, quiet = false, force = false, fail_on_requirement = false;
   bool mpi = false, threads_given = false;
   auto usage = [&](const std::string& why) {
-    std::fprintf(stderr, "mast mc: %s\n\n%s", why.c_str(), kMcHelp);
+    std::fprintf(stderr, "mast mc: %s\n\n%s", printable(why).c_str(), kMcHelp);
     return kUsage;
   };
   for (size_t i = 0; i < args.size(); ++i) {
@@ -282,7 +288,7 @@ int cmd_mc(const std::vector<std::string>& args) {
     p = run_campaign(sc, opt);
   } catch (const std::exception& e) {
     bar.finish();
-    std::fprintf(stderr, "mast mc: %s\n", e.what());
+    std::fprintf(stderr, "mast mc: %s\n", printable(e.what()).c_str());
     return done(kInvalidInput);
   }
   bar.finish();
@@ -331,7 +337,7 @@ int cmd_replay(const std::vector<std::string>& args) {
     } else if (!a.starts_with("-") && dir.empty()) {
       dir = a;
     } else {
-      std::fprintf(stderr, "mast replay: unexpected argument '%s'\n\n%s", a.c_str(), kReplayHelp);
+      std::fprintf(stderr, "mast replay: unexpected argument '%s'\n\n%s", printable(a).c_str(), kReplayHelp);
       return kUsage;
     }
   }
@@ -342,12 +348,19 @@ int cmd_replay(const std::vector<std::string>& args) {
   if (out_dir.empty()) out_dir = (fs::path(dir) / ("replay_" + std::to_string(*run))).string();
   try {
     const CampaignInfo info = read_campaign_info(dir);
+    if (*run < info.run_begin || *run >= info.run_end) {
+      // a run of the same seed outside the campaign (or the shard) is not one of its runs
+      std::fprintf(stderr, "mast replay: run %lld is not in the campaign in %s (its runs are %lld..%lld)\n",
+                   *run, printable(dir).c_str(), static_cast<long long>(info.run_begin),
+                   static_cast<long long>(info.run_end - 1));
+      return kInvalidInput;
+    }
     std::string digest;
     const auto nominal = load_with_digest(info.scenario_path, digest);
     if (!nominal) return kInvalidInput;
     if (digest != info.scenario_digest) {
       std::fprintf(stderr, "mast replay: %s has changed since the campaign (digest %s, campaign %s)\n",
-                   info.scenario_path.c_str(), digest.c_str(), info.scenario_digest.c_str());
+                   printable(info.scenario_path).c_str(), digest.c_str(), info.scenario_digest.c_str());
       return kInvalidInput;
     }
     const RunsLayout layout = runs_layout(*nominal);
@@ -368,7 +381,7 @@ int cmd_replay(const std::vector<std::string>& args) {
       write_file_atomically((out / "run.csv").string(),
                             header + runs_csv_row(layout, *run, draws, nullptr,
                                                   McStatus::kNumericalFailure, draw_error).line + "\n");
-      std::fprintf(stderr, "mast replay: run %lld: %s\n", *run, draw_error.c_str());
+      std::fprintf(stderr, "mast replay: run %lld: %s\n", *run, printable(draw_error).c_str());
       return kNumericalFailure;
     }
     RunInfo ri;
@@ -394,17 +407,20 @@ int cmd_replay(const std::vector<std::string>& args) {
     write_file_atomically((out / "run.csv").string(),
                           header + runs_csv_row(layout, *run, draws, sim.get(), status, ri.message).line +
                               "\n");
-    if (sim) write_run_files(out.string(), *sim, ri);
+    if (sim)
+      write_run_files(out.string(), *sim, ri);
+    else
+      write_failed_run_files(out.string(), *sc, ri);  // a failure at t = 0
     if (!quiet)
       std::printf("run %lld of %s (seed %llu): %s at %g s; outputs in %s\n", *run,
                   info.scenario_path.c_str(), static_cast<unsigned long long>(draws.seed),
                   mc_status_name(status), sim ? sim->time_s() : 0.0, out_dir.c_str());
     if (status == McStatus::kNumericalFailure) {
-      std::fprintf(stderr, "mast replay: numerical failure: %s\n", ri.message.c_str());
+      std::fprintf(stderr, "mast replay: numerical failure: %s\n", printable(ri.message).c_str());
       return kNumericalFailure;
     }
   } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "mast replay: %s\n", e.what());
+    std::fprintf(stderr, "mast replay: %s\n", printable(e.what()).c_str());
     return kInvalidInput;
   }
   return kOk;
@@ -429,7 +445,7 @@ int cmd_merge(const std::vector<std::string>& args) {
     } else if (!a.starts_with("-")) {
       dirs.push_back(a);
     } else {
-      std::fprintf(stderr, "mast merge: unexpected argument '%s'\n\n%s", a.c_str(), kMergeHelp);
+      std::fprintf(stderr, "mast merge: unexpected argument '%s'\n\n%s", printable(a).c_str(), kMergeHelp);
       return kUsage;
     }
   }
@@ -454,7 +470,7 @@ int cmd_merge(const std::vector<std::string>& args) {
       std::printf("merged %lld runs from %zu shards into %s\n", static_cast<long long>(n),
                   dirs.size(), out_dir.c_str());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mast %s\n", e.what());
+    std::fprintf(stderr, "mast %s\n", printable(e.what()).c_str());
     return kInvalidInput;
   }
   return kOk;

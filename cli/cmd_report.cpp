@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "core/printable.hpp"
 #include "output/geometry_json.hpp"
 #include "report/report.hpp"
 #include "scenario/load_scenario.hpp"
@@ -46,7 +47,7 @@ int write_report_for(const std::string& dir, bool quiet) {
     if (!quiet) std::printf("  report: %s (%zu bytes)\n", st.path.c_str(), st.bytes);
     return kOk;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mast report: %s\n", e.what());
+    std::fprintf(stderr, "mast report: %s\n", printable(e.what()).c_str());
     return kInvalidInput;
   }
 }
@@ -67,7 +68,7 @@ int cmd_report(const std::vector<std::string>& args) {
       double mb = 0.0;
       if (!parse_positive(args[++i], mb)) {
         std::fprintf(stderr, "mast report: --max-mb needs a positive number (got '%s')\n",
-                     args[i].c_str());
+                     printable(args[i]).c_str());
         return kUsage;
       }
       opt.max_bytes = static_cast<std::size_t>(mb * 1e6);
@@ -76,7 +77,7 @@ int cmd_report(const std::vector<std::string>& args) {
     } else if (!a.starts_with("-") && dir.empty()) {
       dir = a;
     } else {
-      std::fprintf(stderr, "mast report: unexpected argument '%s'\n\n%s", a.c_str(), kHelp);
+      std::fprintf(stderr, "mast report: unexpected argument '%s'\n\n%s", printable(a).c_str(), kHelp);
       return kUsage;
     }
   }
@@ -85,7 +86,7 @@ int cmd_report(const std::vector<std::string>& args) {
     return kUsage;
   }
   if (!std::filesystem::is_directory(dir)) {
-    std::fprintf(stderr, "mast report: %s is not a directory\n", dir.c_str());
+    std::fprintf(stderr, "mast report: %s is not a directory\n", printable(dir).c_str());
     return kInvalidInput;
   }
   if (!scenario.empty()) {
@@ -106,7 +107,7 @@ int cmd_report(const std::vector<std::string>& args) {
       std::printf(")\n");
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "mast report: %s\n", e.what());
+    std::fprintf(stderr, "mast report: %s\n", printable(e.what()).c_str());
     return kInvalidInput;
   }
   return kOk;

@@ -4,11 +4,14 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <exception>
 #include <memory>
+#include <new>
 #include <optional>
 
 #include "commands.hpp"
 #include "core/errors.hpp"
+#include "core/printable.hpp"
 #include "out_dir.hpp"
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
@@ -93,14 +96,14 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       double t = 0.0;
       if (!parse_positive(args[++i], t)) {
         std::fprintf(stderr, "mast run: --t-end needs a positive number of seconds (got '%s')\n",
-                     args[i].c_str());
+                     printable(args[i]).c_str());
         return std::nullopt;
       }
       r.t_end_s = t;
     } else if (!a.starts_with("-") && r.scenario.empty()) {
       r.scenario = a;
     } else {
-      std::fprintf(stderr, "mast run: unexpected argument '%s'\n", a.c_str());
+      std::fprintf(stderr, "mast run: unexpected argument '%s'\n", printable(a).c_str());
       return std::nullopt;
     }
   }
@@ -108,6 +111,26 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
   if (r.out_dir.empty())
     r.out_dir = (std::filesystem::path("out") / std::filesystem::path(r.scenario).stem()).string();
   return r;
+}
+
+// a run that could not finish or whose outputs could not be written: the reason, and what is
+// left in dir (so that no NAME.part file is left unexplained)
+int report_unfinished(const std::filesystem::path& dir, double t_s, const std::exception& e) {
+  const bool oom = dynamic_cast<const std::bad_alloc*>(&e) != nullptr;
+  std::string what = oom ? "out of memory (" + std::string(e.what()) + ")" : e.what();
+  if (t_s >= 0.0) {
+    char t[48];
+    std::snprintf(t, sizeof t, "; the run stopped at t = %.6g s", t_s);
+    what += t;
+  }
+  std::fprintf(stderr, "mast run: %s\n", printable(what).c_str());
+  const std::string left = unfinished_outputs(dir.string());
+  if (!left.empty())
+    std::fprintf(stderr,
+                 "mast run: %s holds unfinished outputs (%s): the outputs up to the failure, not "
+                 "a finished run; --force replaces them\n",
+                 printable(dir.string()).c_str(), printable(left).c_str());
+  return kInvalidInput;
 }
 
 }  // namespace
@@ -151,12 +174,20 @@ int cmd_run(const std::vector<std::string>& args) {
     } catch (const NumericalFailure& e) {
       info.status = RunStatus::kNumericalFailure;
       info.message = e.what();
+    } catch (const std::exception& e) {
+      // out of memory, or a streamed output that cannot be written (disk full, file size
+      // limit): the run cannot finish; its streamed outputs stay NAME.part
+      streams.abandon();
+      return report_unfinished(dir, sim ? sim->time_s() : 0.0, e);
     }
     info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     streams.close();
-    if (sim) write_run_files(dir.string(), *sim, info);
+    if (sim)
+      write_run_files(dir.string(), *sim, info);
+    else
+      write_failed_run_files(dir.string(), *r.scenario, info);  // a failure at t = 0
     if (info.status == RunStatus::kNumericalFailure) {
-      std::fprintf(stderr, "mast run: numerical failure: %s\n", info.message.c_str());
+      std::fprintf(stderr, "mast run: numerical failure: %s\n", printable(info.message).c_str());
       return kNumericalFailure;
     }
     int collided = 0;
@@ -192,9 +223,8 @@ int cmd_run(const std::vector<std::string>& args) {
     if (ra->report && write_report_for(ra->out_dir, ra->quiet) != kOk) return kInvalidInput;
     if (ra->fail_on_collision && collided > 0) return kCollision;
     if (ra->fail_on_requirement && requirements_failed > 0) return kRequirementFailed;
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "mast run: %s\n", e.what());
-    return kInvalidInput;
+  } catch (const std::exception& e) {
+    return report_unfinished(dir, -1.0, e);
   }
   return kOk;
 }

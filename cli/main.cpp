@@ -1,12 +1,16 @@
 // mast: the command line of the Multivehicle Analysis and Separation Tool.
 
+#include <csignal>
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "cmd_mc.hpp"
 #include "cmd_worst.hpp"
 #include "commands.hpp"
+#include "core/printable.hpp"
 #include "mast/version.hpp"
 
 namespace {
@@ -36,12 +40,29 @@ constexpr const char* kUsage =
     "  mast --version            print the version\n"
     "\n"
     "exit status: 0 ok, 1 collision (run --fail-on-collision), 2 invalid input (or an output\n"
-    "directory refused), 3 numerical failure, 4 a requirement failed (run/mc\n"
-    "--fail-on-requirement), 64 usage error, 130 campaign interrupted\n";
+    "directory refused, or out of memory, disk space or file size), 3 numerical failure,\n"
+    "4 a requirement failed (run/mc --fail-on-requirement), 64 usage error, 130 campaign\n"
+    "interrupted\n";
+
+int dispatch(const std::string& cmd, const std::vector<std::string>& args) {
+  if (cmd == "check") return mast::cli::cmd_check(args);
+  if (cmd == "run") return mast::cli::cmd_run(args);
+  if (cmd == "mc") return mast::cli::cmd_mc(args);
+  if (cmd == "replay") return mast::cli::cmd_replay(args);
+  if (cmd == "merge") return mast::cli::cmd_merge(args);
+  if (cmd == "report") return mast::cli::cmd_report(args);
+  if (cmd == "worst") return mast::cli::cmd_worst(args);
+  if (cmd == "export") return mast::cli::cmd_export(args);
+  std::fprintf(stderr, "mast: unknown command '%s'\n\n%s", mast::printable(cmd).c_str(), kUsage);
+  return mast::cli::kUsage;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a write beyond the file size limit (ulimit -f) fails with EFBIG and is reported like a
+  // full disk, instead of SIGXFSZ ending the process with its outputs half written
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     std::fputs(kUsage, stderr);
@@ -57,14 +78,16 @@ int main(int argc, char** argv) {
     std::printf("mast %s\n", MAST_VERSION_STRING);
     return 0;
   }
-  if (cmd == "check") return mast::cli::cmd_check(args);
-  if (cmd == "run") return mast::cli::cmd_run(args);
-  if (cmd == "mc") return mast::cli::cmd_mc(args);
-  if (cmd == "replay") return mast::cli::cmd_replay(args);
-  if (cmd == "merge") return mast::cli::cmd_merge(args);
-  if (cmd == "report") return mast::cli::cmd_report(args);
-  if (cmd == "worst") return mast::cli::cmd_worst(args);
-  if (cmd == "export") return mast::cli::cmd_export(args);
-  std::fprintf(stderr, "mast: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
-  return mast::cli::kUsage;
+  // no exception ends a command by a signal (std::terminate): out of memory (ulimit -v) is
+  // reported with the command and exit 2
+  try {
+    return dispatch(cmd, args);
+  } catch (const std::bad_alloc& e) {
+    std::fprintf(stderr, "mast %s: out of memory (%s); raise the memory limit or reduce the scenario\n",
+                 mast::printable(cmd).c_str(), e.what());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mast %s: %s\n", mast::printable(cmd).c_str(),
+                 mast::printable(e.what()).c_str());
+  }
+  return mast::cli::kInvalidInput;
 }

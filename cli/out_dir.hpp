@@ -26,4 +26,8 @@ bool prepare_out_dir(const std::string& command, const std::string& dir,
 /// then exits 2.
 std::optional<DirLock> lock_out_dir(const std::string& command, const std::string& dir);
 
+/// The temporaries of `mast run` outputs in dir (NAME.part, NAME.tmp.PID), comma separated, or
+/// "": what a run that could not finish leaves (for its message).
+std::string unfinished_outputs(const std::string& dir);
+
 }  // namespace mast::cli

@@ -4,7 +4,9 @@
 #include "mc/campaign.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -105,7 +107,8 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
   }
 
   std::FILE* f = std::fopen(runs_path.string().c_str(), "ab");
-  if (f == nullptr) throw std::runtime_error("cannot append to " + runs_path.string());
+  if (f == nullptr)
+    throw std::runtime_error("cannot append to " + runs_path.string() + ": " + std::strerror(errno));
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> closer(f, &std::fclose);
 
   // rows arrive in any order; the writer appends them in run order (a reorder buffer)
@@ -119,8 +122,11 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
       const auto fields = split_csv_line(l.substr(0, l.find(',', l.find(',', l.find(',') + 1) + 1)));
       const std::string status = fields.size() > 2 ? fields[2] : "";
       l += "\n";
-      if (std::fwrite(l.data(), 1, l.size(), f) != l.size() || std::fflush(f) != 0)
-        throw std::runtime_error("cannot write " + runs_path.string());
+      if (std::fwrite(l.data(), 1, l.size(), f) != l.size() || std::fflush(f) != 0) {
+        const int err = errno;  // ENOSPC, EFBIG, EIO: the reason, in the message
+        throw std::runtime_error("cannot write " + runs_path.string() + ": " + std::strerror(err) +
+                                 " (the complete rows are kept: --resume continues after them)");
+      }
       ++prog.done;
       ++prog.ran_now;
       prog.collisions += status == "collision";

@@ -42,6 +42,18 @@ std::FILE* open_part(const std::string& path) {
   return f;
 }
 
+// a write that failed (disk full, file size limit) ends the run at once, not at close()
+void check_written(std::FILE* f, const std::string& path) {
+  if (std::ferror(f))
+    throw std::runtime_error("cannot write " + path + ".part: " + std::strerror(errno));
+}
+
+// closes PATH.part without the rename (it stays PATH.part: not finished)
+void abandon_part(std::FILE*& f) {
+  if (f != nullptr) std::fclose(f);
+  f = nullptr;
+}
+
 // closes PATH.part and renames it to PATH; false (errno set) when either fails
 bool finish_part(std::FILE*& f, const std::string& path) {
   if (f == nullptr) return true;
@@ -87,7 +99,10 @@ void TrajectoryCsvWriter::sample(const Simulation& sim) {
                  tq.y(), tq.z(), f.x(), f.y(), f.z());
     ++rows_;
   }
+  check_written(f_, path_);
 }
+
+void TrajectoryCsvWriter::abandon() { abandon_part(f_); }
 
 const char* run_status_name(RunStatus s) {
   switch (s) {
@@ -124,7 +139,10 @@ void PairsCsvWriter::sample(const Simulation& sim) {
                  p.cog_distance_m, p.surface_distance_m, p.surface_exact ? 1 : 0, p.range_rate_mps,
                  p.flags);
   }
+  check_written(f_, path_);
 }
+
+void PairsCsvWriter::abandon() { abandon_part(f_); }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   // a temporary of this process next to the target, flushed to the disk, then renamed over
@@ -321,6 +339,34 @@ void RunStreams::attach(Simulation& sim) {
 void RunStreams::close() {
   trajectory.close();
   pairs.close();
+}
+
+void RunStreams::abandon() {
+  trajectory.abandon();
+  pairs.abandon();
+}
+
+std::string summary_json_before_start(const Scenario& sc, const RunInfo& info) {
+  using json = nlohmann::ordered_json;
+  json j;
+  j["scenario"] = sc.name;
+  j["status"] = run_status_name(info.status);
+  if (!info.message.empty()) j["message"] = info.message;
+  j["t_end_s"] = sc.sim.t_end_s;
+  j["simulated_time_s"] = 0.0;
+  j["wall_time_s"] = info.wall_time_s;
+  j["real_time_factor"] = 0.0;
+  j["steps"] = 0;
+  // the simulation could not be set up: no state, no pairs, no events
+  for (const char* key : {"bodies", "separations", "pairs", "requirements", "events"})
+    j[key] = json::array();
+  return j.dump(2) + "\n";
+}
+
+void write_failed_run_files(const std::string& dir, const Scenario& sc, const RunInfo& info) {
+  const std::filesystem::path d(dir);
+  write_file_atomically((d / "events.csv").string(), events_csv({}));
+  write_file_atomically((d / "summary.json").string(), summary_json_before_start(sc, info));
 }
 
 void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info) {

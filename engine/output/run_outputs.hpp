@@ -20,10 +20,14 @@ class TrajectoryCsvWriter {
   ~TrajectoryCsvWriter();
   TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
   TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
+  /// Writes the rows of one sample; throws std::runtime_error when a write failed (disk full,
+  /// file size limit).
   void sample(const Simulation& sim);
   /// Flushes, closes and renames path.part to path (also done by the destructor); throws
   /// std::runtime_error when the file could not be written.
   void close();
+  /// Closes path.part and leaves it so named (a run that could not finish: out of memory).
+  void abandon();
   std::int64_t rows() const { return rows_; }
 
  private:
@@ -41,9 +45,12 @@ class PairsCsvWriter {
   ~PairsCsvWriter();
   PairsCsvWriter(const PairsCsvWriter&) = delete;
   PairsCsvWriter& operator=(const PairsCsvWriter&) = delete;
+  /// As TrajectoryCsvWriter::sample.
   void sample(const Simulation& sim);
   /// As TrajectoryCsvWriter::close.
   void close();
+  /// As TrajectoryCsvWriter::abandon.
+  void abandon();
 
  private:
   std::string path_;
@@ -86,6 +93,8 @@ struct RunStreams {
   void attach(Simulation& sim);
   /// As TrajectoryCsvWriter::close, for both.
   void close();
+  /// As TrajectoryCsvWriter::abandon, for both.
+  void abandon();
   TrajectoryCsvWriter trajectory;
   PairsCsvWriter pairs;
 };
@@ -93,5 +102,12 @@ struct RunStreams {
 /// A run's other outputs in dir, each written atomically: events.csv, separations.csv,
 /// joint_loads.csv, summary.json and geometry.json.
 void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info);
+
+/// summary.json of a run that failed before its first step (its state at t = 0 already
+/// broke a limit, so no Simulation exists): scenario, status and message, t_end_s, zero
+/// simulated time and steps, and empty bodies, separations, pairs, requirements and events.
+std::string summary_json_before_start(const Scenario& sc, const RunInfo& info);
+/// Writes summary.json (summary_json_before_start) and an events.csv with its header only.
+void write_failed_run_files(const std::string& dir, const Scenario& sc, const RunInfo& info);
 
 }  // namespace mast
