@@ -2,9 +2,11 @@
 // command run as a child process and measured with wait4 (wall time, CPU time of the whole
 // process tree: mpirun, every rank, every worker; the peak RSS of its largest process):
 //   mpi_vega_ssms_1rank / _2ranks   mpirun -n 1 | 2 mast mc vega_ssms --mpi: the throughput ratio
-//   mpi_overhead                    single_separation, mast mc --threads 1 and mpirun -n 2
-//                                   --mpi at two run counts: the CPU per run that MPI adds,
-//                                   from the differences (so start-up costs cancel)
+//   mpi_overhead                    mast mc --threads 1 and mpirun -n 2 --mpi at two run counts,
+//                                   the CPU per run from the differences (start-up costs
+//                                   cancel): single_separation (a run's cost), and the same
+//                                   without its joint window, cut to 1.2 s (cheap runs: what
+//                                   MPI adds per run stands out above the noise)
 //   mc_memory_N                     single_separation (no joint window), --threads 2, N runs
 //                                   up to 100,000: the peak RSS of the campaign
 // mast_bench --only campaigns runs these alone (build/bench_campaigns.json).
@@ -13,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +23,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -36,7 +41,17 @@ struct Measured {
   int status = -1;
   double wall_s = 0, cpu_s = 0;
   long max_rss_kb = 0;
+  std::vector<long> rss_kb;  // the command's own process (after exec), every 20 ms
 };
+
+// VmRSS of a process, kB (0 when it is gone)
+long rss_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
+  return 0;
+}
 
 // runs a shell command, output discarded; wall, CPU (user + system of it and every process it
 // waited for) and the largest peak RSS among them
@@ -51,7 +66,11 @@ Measured measure(const std::string& cmd) {
   }
   int status = 0;
   rusage ru{};
-  wait4(pid, &status, 0, &ru);
+  while (wait4(pid, &status, WNOHANG, &ru) == 0) {
+    const long r = rss_kb(pid);
+    if (r > 0) m.rss_kb.push_back(r);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto secs = [](const timeval& t) {
     return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
@@ -100,13 +119,19 @@ ojson mast_bench_campaign_cases(bool quick) {
   const std::string mast = q(MAST_CLI_PATH);
   const std::string vega = q(MAST_SOURCE_DIR "/scenarios/vega_ssms.json");
   const std::string single = q(MAST_SOURCE_DIR "/scenarios/single_separation.json");
-  // single_separation without its 1 s joint window (cheap runs: the memory case)
+  // single_separation without its 1 s joint window (cheap runs: the memory case), and that cut
+  // to 1.2 s (little but the run's set-up, the springs and its row: MPI's overhead case)
   {
     nlohmann::json j =
         nlohmann::json::parse(std::ifstream(MAST_SOURCE_DIR "/scenarios/single_separation.json"));
-    j["simulation"]["step"]["pre_separation_window_s"] = 0.0;
-    std::ofstream(tmp / "single_no_window.json") << j.dump(1);
+    nlohmann::json w = j;
+    w["simulation"]["step"]["pre_separation_window_s"] = 0.0;
+    std::ofstream(tmp / "single_no_window.json") << w.dump(1);
+    w["simulation"]["t_end_s"] = 1.2;  // release at 1.01 s, springs for 0.12 s, the end
+    w["simulation"]["output_dt_s"] = 1.2;
+    std::ofstream(tmp / "tiny.json") << w.dump(1);
   }
+  const std::string tiny = q((tmp / "tiny.json").string());
   auto dir = [&](const std::string& n) { return q((tmp / n).string()); };
   ojson cases = ojson::array();
   auto add = [&](const ojson& c) {
@@ -131,27 +156,37 @@ ojson mast_bench_campaign_cases(bool quick) {
       r2["runs_per_cpu_s"].get<double>() / r1["runs_per_cpu_s"].get<double>();
 
   // the CPU per run that MPI adds, from two run counts
-  const long n1 = quick ? 100 : 300, n2 = quick ? 500 : 1500;
-  auto plain = [&](long n) {
-    return add(figures("mc_single_separation_" + std::to_string(n), n,
-                       measure(mast + " mc " + single + " --runs " + std::to_string(n) +
-                               " --threads 1 --quiet --out " + dir("p" + std::to_string(n)))));
+  auto plain = [&](const std::string& what, const std::string& sc, long n) {
+    return add(figures("mc_" + what + "_" + std::to_string(n), n,
+                       measure(mast + " mc " + sc + " --runs " + std::to_string(n) +
+                               " --threads 1 --quiet --out " + dir("p" + what + std::to_string(n)))));
   };
-  auto mpi = [&](long n) {
-    return add(figures("mpi_single_separation_" + std::to_string(n), n,
-                       measure(mpirun + " -n 2 " + mast + " mc " + single + " --runs " +
+  auto mpi = [&](const std::string& what, const std::string& sc, long n) {
+    return add(figures("mpi_" + what + "_" + std::to_string(n), n,
+                       measure(mpirun + " -n 2 " + mast + " mc " + sc + " --runs " +
                                std::to_string(n) + " --mpi --quiet --out " +
-                               dir("m" + std::to_string(n)))));
+                               dir("m" + what + std::to_string(n)))));
   };
-  const ojson p1 = plain(n1), p2 = plain(n2), m1 = mpi(n1), m2 = mpi(n2);
-  const double run_cpu = (p2["cpu_s"].get<double>() - p1["cpu_s"].get<double>()) / double(n2 - n1);
-  const double mpi_cpu = (m2["cpu_s"].get<double>() - m1["cpu_s"].get<double>()) / double(n2 - n1);
+  auto per_run = [](const ojson& a, const ojson& b) {
+    return (b["cpu_s"].get<double>() - a["cpu_s"].get<double>()) /
+           (b["runs"].get<double>() - a["runs"].get<double>());
+  };
+  const long n1 = quick ? 100 : 300, n2 = quick ? 500 : 1500;
+  const double run_cpu = per_run(plain("single_separation", single, n1),
+                                 plain("single_separation", single, n2));
+  const double run_mpi = per_run(mpi("single_separation", single, n1),
+                                 mpi("single_separation", single, n2));
+  const long t1 = quick ? 500 : 1000, t2 = quick ? 2500 : 5000;
+  const double tiny_cpu = per_run(plain("tiny", tiny, t1), plain("tiny", tiny, t2));
+  const double tiny_mpi = per_run(mpi("tiny", tiny, t1), mpi("tiny", tiny, t2));
   out["single_separation_cpu_per_run_us"] = run_cpu * 1e6;
-  out["mpi_cpu_per_run_us"] = mpi_cpu * 1e6;
-  out["mpi_overhead_per_run_us"] = (mpi_cpu - run_cpu) * 1e6;
-  out["mpi_overhead_fraction_of_a_run"] = (mpi_cpu - run_cpu) / run_cpu;
+  out["single_separation_mpi_cpu_per_run_us"] = run_mpi * 1e6;
+  out["tiny_run_cpu_per_run_us"] = tiny_cpu * 1e6;
+  out["tiny_run_mpi_cpu_per_run_us"] = tiny_mpi * 1e6;
+  out["mpi_overhead_per_run_us"] = (tiny_mpi - tiny_cpu) * 1e6;
+  out["mpi_overhead_fraction_of_a_run"] = (tiny_mpi - tiny_cpu) / run_cpu;
   std::printf("MPI: 2 ranks / 1 rank %.2f (wall), %.2f (runs per CPU-s); overhead per run %.1f us "
-              "= %.2f %% of a single-separation run (%.0f us of CPU)\n",
+              "(1.2 s runs) = %.2f %% of a single-separation run (%.0f us of CPU)\n",
               out["mpi_2rank_over_1rank_throughput"].get<double>(),
               out["mpi_2rank_over_1rank_runs_per_cpu_s"].get<double>(),
               out["mpi_overhead_per_run_us"].get<double>(),
@@ -163,10 +198,20 @@ ojson mast_bench_campaign_cases(bool quick) {
   // memory against the number of runs
   ojson memory = ojson::array();
   for (long n : quick ? std::vector<long>{1000, 10000} : std::vector<long>{1000, 10000, 100000}) {
-    const ojson c = add(figures("mc_memory_" + std::to_string(n), n,
-                                measure(mast + " mc " + q((tmp / "single_no_window.json").string()) +
-                                        " --runs " + std::to_string(n) +
-                                        " --threads 2 --quiet --out " + dir("mem" + std::to_string(n)))));
+    const Measured m = measure("exec " + mast + " mc " + q((tmp / "single_no_window.json").string()) +
+                               " --runs " + std::to_string(n) + " --threads 2 --quiet --out " +
+                               dir("mem" + std::to_string(n)));
+    ojson c = figures("mc_memory_" + std::to_string(n), n, m);
+    // the parent's RSS at 10 %, 20 %, ... 90 % of the campaign's samples and its peak: the
+    // runs, then the summary at the end (which holds the runs' summary columns)
+    ojson at = ojson::array();
+    for (int k = 1; k <= 9 && !m.rss_kb.empty(); ++k)
+      at.push_back(m.rss_kb[m.rss_kb.size() * static_cast<size_t>(k) / 10]);
+    c["parent_rss_kb_at_10pct_steps"] = at;
+    c["parent_peak_rss_kb"] =
+        m.rss_kb.empty() ? 0 : *std::max_element(m.rss_kb.begin(), m.rss_kb.end());
+    add(c);
+    std::printf("  parent RSS over the campaign (kB): %s\n", at.dump().c_str());
     memory.push_back(c);
   }
   out["memory"] = memory;

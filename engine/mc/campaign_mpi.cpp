@@ -32,19 +32,20 @@ enum Tag : int { kChunk = 1, kStop = 2, kFinish = 3, kRow = 4, kStopped = 5 };
 
 bool g_released = false;  // rank 0: kFinish was sent
 
-// A rank with nothing to do sleeps between polls (Open MPI's blocking calls spin): 50 us after
-// something happened, doubling to 1 ms while nothing does (a row waits at most that long; an
-// idle rank costs ~1,000 wake-ups a second).
+// A rank with nothing to do sleeps between polls (Open MPI's blocking calls spin): 500 us after
+// something happened, doubling to 2 ms while nothing does. Workers are sent their next chunk
+// ahead, so rank 0's poll delay never idles them; each wake-up costs CPU (bench: 50 us sleeps
+// cost ~70 us of CPU per 0.26 ms run), so rank 0 wakes about once per row.
 class Idle {
  public:
-  void busy() { us_ = 50; }
+  void busy() { us_ = 500; }
   void wait() {
     std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(us_ * 2, 1000);
+    us_ = std::min(us_ * 2, 2000);
   }
 
  private:
-  int us_ = 50;
+  int us_ = 500;
 };
 
 void send_chunk(int w, std::int64_t a, std::int64_t b) {

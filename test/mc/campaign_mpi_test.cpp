@@ -2,7 +2,13 @@
 // `mast mc` with the same seed byte for byte (and the same summary), an MPI campaign killed
 // with SIGKILL resumes (under MPI) to the same bytes, SIGINT to rank 0 stops it as in
 // `mast mc` (exit 130, partial summary) and --resume completes it. Skipped, with a message,
-// when the build has no MPI; then --mpi must say so.
+// when the build has no MPI; then --mpi must say so. Skipped in the sanitizer builds (make
+// test-asan, test-tsan): Debian's Open MPI 4.1 is not instrumented, and an empty
+// MPI_Init_thread + MPI_Finalize program built with -fsanitize=address reports 121 KB leaked in
+// 3,347 allocations inside Open MPI (many from MCA components unloaded at finalize, whose frames
+// no suppression can name), and with -fsanitize=thread a lock-order inversion in
+// mca_btl_tcp_add_procs: every rank would fail for Open MPI's reasons, not ours. The rank-0
+// thread and row hand-off that MPI adds follow worker_threads.cpp, which both sanitizers run.
 
 #include <doctest/doctest.h>
 #include <signal.h>
@@ -30,12 +36,16 @@ constexpr const char* kDispersions = R"([
   {"target": "sat_a", "parameter": "f_max_n", "sigma": 0.05, "relative": true}])";
 
 // the summary without the worst runs' replay commands (they name the directory)
-json without_replay(json s) {
+[[maybe_unused]] json without_replay(json s) {
   for (auto& w : s["worst_runs"]) w.erase("replay");
   return s;
 }
 
-#ifdef MAST_MPIEXEC
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define MAST_MPI_UNDER_SANITIZER 1
+#endif
+
+#if defined(MAST_MPIEXEC) && !defined(MAST_MPI_UNDER_SANITIZER)
 // mpirun -n 3 mast ARGS, as a shell command (the machine has 2 cores: oversubscribed)
 std::string mpirun(const std::string& args) {
   return mast::test::sh_quote(MAST_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 3 " +
@@ -73,7 +83,11 @@ TEST_CASE("MPI campaign: the runs.csv of mast mc, resume after SIGKILL, SIGINT t
   const fs::path scenario = root / "scenario.json";
   mast::test::write_text(scenario, mast::test::small_campaign_scenario_json(kDispersions, 40.0));
   const std::string sc = mast::test::sh_quote(scenario.string());
-#ifndef MAST_MPIEXEC
+#if defined(MAST_MPIEXEC) && defined(MAST_MPI_UNDER_SANITIZER)
+  MESSAGE("skipped under a sanitizer: Open MPI itself leaks (ASan) and reports lock-order "
+          "inversions (TSan); see the comment at the top of this file");
+  (void)sc;
+#elif !defined(MAST_MPIEXEC)
   MESSAGE("skipped: this build has no MPI (CMake did not find Open MPI: make deps installs "
           "libopenmpi-dev and openmpi-bin); checking that --mpi says so");
   const mast::test::CliResult r =
