@@ -10,6 +10,11 @@
 #include "mc/campaign_mpi.hpp"
 
 #include <mpi.h>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
 
 #include <algorithm>
 #include <atomic>
@@ -31,6 +36,50 @@ namespace {
 enum Tag : int { kChunk = 1, kStop = 2, kFinish = 3, kRow = 4, kStopped = 5 };
 
 bool g_released = false;  // rank 0: kFinish was sent
+
+// Every rank of a job of more than one rank watches its parent, the launcher (mpirun or its
+// daemon on this host, or Slurm's step daemon). A launcher killed with SIGKILL cannot tell its
+// ranks, which Open MPI starts in process groups of their own; Open MPI 4.1's own lifeline ends
+// them about 1.06 s later (measured), and until then rank 0 goes on appending rows and holding
+// the directory's lock. With the watch every rank ends, as the rest of the job did, with
+// SIGKILL within kParentPoll (measured: all gone 113-176 ms after the kill); runs.csv is then
+// what --resume expects after a killed job. The watch makes no MPI call.
+constexpr auto kParentPoll = std::chrono::milliseconds(100);
+class ParentWatch {
+ public:
+  void start(pid_t parent, int rank) {
+    parent_ = parent;
+    rank_ = rank;
+    thread_ = std::thread([this] { run(); });
+  }
+  void stop() {
+    {
+      const std::lock_guard<std::mutex> g(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void run() {
+    std::unique_lock<std::mutex> lock(m_);
+    while (!cv_.wait_for(lock, kParentPoll, [this] { return stop_; })) {
+      if (getppid() == parent_) continue;
+      std::fprintf(stderr, "mast mc: rank %d: the MPI launcher (process %d) is gone: this rank ends\n",
+                   rank_, static_cast<int>(parent_));
+      std::fflush(stderr);
+      kill(getpid(), SIGKILL);
+    }
+  }
+  pid_t parent_ = 0;
+  int rank_ = 0;
+  bool stop_ = false;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::thread thread_;
+};
+ParentWatch g_parent_watch;
 
 // A rank with nothing to do sleeps between polls (Open MPI's blocking calls spin): 500 us after
 // something happened, doubling to 2 ms while nothing does. Workers are sent their next chunk
@@ -206,6 +255,7 @@ bool coordinate(const WorkerJob* job, const RowSink* sink) {
 bool available() { return true; }
 
 Session::Session() {
+  const pid_t parent = getppid();  // before MPI_Init: the launcher is alive while that runs
   int initialized = 0;
   MPI_Initialized(&initialized);
   if (!initialized) {
@@ -214,9 +264,14 @@ Session::Session() {
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  // a singleton (mast mc --mpi without a launcher) has no launcher to outlive
+  if (size_ > 1) g_parent_watch.start(parent, rank_);
 }
 
-Session::~Session() { MPI_Finalize(); }
+Session::~Session() {
+  g_parent_watch.stop();
+  MPI_Finalize();
+}
 
 void broadcast(std::string& s) {
   long long n = static_cast<long long>(s.size());

@@ -119,11 +119,44 @@ TEST_CASE("MPI campaign: the runs.csv of mast mc, resume after SIGKILL, SIGINT t
   const std::string longer = "mc " + sc + " --runs 8000 --seed 8 --quiet";
   REQUIRE(mast::test::mast_exit_status(longer + " --threads 2 --out " + dir("long_ref")) == 0);
   const std::string long_ref = mast::test::read_text(root / "long_ref" / "runs.csv");
-  // The SIGKILL-of-the-whole-job case is not run: measured at the end of session 3 on a quiet
-  // machine, rank 0 outlives a SIGKILLed mpirun and keeps appending rows (400 runs then finished
-  // before the check; with 8000 runs the file grew between two reads), so "killed, then
-  // --resume" cannot be checked until the ranks die with mpirun (open defect, issue 18).
-  MESSAGE("not run: rank 0 outlives a SIGKILLed mpirun (open defect, see the comment)");
+  // the launcher killed with SIGKILL mid-campaign (as a scheduler or a user ends a job): Open
+  // MPI starts the ranks in process groups of their own, so nothing signals them; every rank
+  // watches its parent and ends with it (~0.1 s; without the watch Open MPI's lifeline ends
+  // them ~1.06 s later, rank 0 appending rows until then). The test waits until no process of
+  // the job is left (the time is reported, not asserted: CI machines are loaded), checks that
+  // the rows are a prefix of the reference and stay so, and that --resume completes them.
+  {
+    const fs::path killed = root / "killed";
+    const pid_t g = start_group(mpirun(longer + " --mpi --out " + dir("killed")) + " >" +
+                                mast::test::sh_quote((root / "killed.log").string()) + " 2>&1");
+    REQUIRE(g > 0);
+    const std::size_t seen = mast::test::wait_for_lines(killed / "runs.csv", 30);
+    CHECK(seen >= 30);
+    kill(-g, SIGKILL);
+    int status = 0;
+    waitpid(g, &status, 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<pid_t> left;
+    do {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      left = mast::test::live_processes_with_arg(killed.string());
+    } while (!left.empty() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+    const long gone_ms = static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                               std::chrono::steady_clock::now() - t0).count());
+    MESSAGE("the ranks were gone " << gone_ms << " ms after the kill");
+    CHECK_MESSAGE(left.empty(), left.size() << " rank(s) outlived the SIGKILLed mpirun by 5 s");
+    for (pid_t p : left) kill(p, SIGKILL);
+    const std::string cut = mast::test::read_text(killed / "runs.csv");
+    const std::size_t rows = mast::test::lines_in(killed / "runs.csv");
+    MESSAGE("killed with " << rows << " of 8001 lines");
+    CHECK(rows < 8001);
+    CHECK(long_ref.compare(0, cut.size(), cut) == 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    CHECK(mast::test::read_text(killed / "runs.csv") == cut);  // nobody appends any more
+    CHECK(run_shell(mpirun(longer + " --mpi --resume --out " + dir("killed")) + " >/dev/null 2>&1") == 0);
+    CHECK(mast::test::read_text(killed / "runs.csv") == long_ref);
+  }
+
   // SIGINT to rank 0: the runs in progress finish, exit 130, a partial summary; resume
   {
     const pid_t g = start_group(mpirun(longer + " --mpi --out " + dir("int")) + " >" +

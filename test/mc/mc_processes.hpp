@@ -57,6 +57,22 @@ inline std::vector<pid_t> live_processes_of_group(pid_t pgid) {
 }
 
 /// Lines in a file (0 when it is missing).
+/// The live processes (not zombies) whose command line has an argument containing needle.
+inline std::vector<pid_t> live_processes_with_arg(const std::string& needle) {
+  std::vector<pid_t> out;
+  DIR* d = opendir("/proc");
+  if (d == nullptr) return out;
+  while (const dirent* e = readdir(d)) {
+    const pid_t pid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (pid <= 0 || pid == getpid()) continue;
+    std::ifstream in("/proc/" + std::string(e->d_name) + "/cmdline");
+    const std::string args((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (args.find(needle) != std::string::npos) out.push_back(pid);  // empty for a zombie
+  }
+  closedir(d);
+  return out;
+}
+
 inline std::size_t lines_in(const std::filesystem::path& p) {
   std::size_t n = 0;
   for (char c : read_text(p)) n += c == '\n';
