@@ -29,9 +29,25 @@ endif()
 # version header generated from the project version
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/mast/version.hpp @ONLY)
 
-file(GLOB_RECURSE MAST_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+# --- the engine in layers (docs/design.md "Layers"): each links only the layers below -------
+# core: maths, environment, dynamics, geometry, the model (scenario types, assembly, validate)
+# and the simulation; no JSON, no files, no processes (test layers.core_is_pure checks it)
+set(MAST_MODEL_SOURCES ${CMAKE_SOURCE_DIR}/engine/scenario/assembly.cpp
+    ${CMAKE_SOURCE_DIR}/engine/scenario/diagnostics.cpp
+    ${CMAKE_SOURCE_DIR}/engine/scenario/validate.cpp
+    ${CMAKE_SOURCE_DIR}/engine/scenario/check_actuation.cpp
+    ${CMAKE_SOURCE_DIR}/engine/scenario/check_work.cpp)
+file(GLOB MAST_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.cpp engine/environment/*.cpp
+     engine/dynamics/*.cpp engine/geometry/*.cpp engine/sim/*.cpp)
+list(APPEND MAST_CORE_SOURCES ${MAST_MODEL_SOURCES})
+# io: the scenario loader (JSON), the output writers, the report
+file(GLOB MAST_IO_SOURCES CONFIGURE_DEPENDS engine/scenario/*.cpp engine/output/*.cpp
+     engine/report/*.cpp)
+list(REMOVE_ITEM MAST_IO_SOURCES ${MAST_MODEL_SOURCES})
+# campaigns: Monte Carlo draws, runs, statistics, campaign directories and workers
+file(GLOB MAST_CAMPAIGN_SOURCES CONFIGURE_DEPENDS engine/mc/*.cpp)
 # the MPI campaign is not in the library (libmast.so does not depend on MPI): mast_mpi below
-list(FILTER MAST_ENGINE_SOURCES EXCLUDE REGEX "/engine/mc/campaign_mpi(_none)?\\.cpp$")
+list(FILTER MAST_CAMPAIGN_SOURCES EXCLUDE REGEX "/engine/mc/campaign_mpi(_none)?\\.cpp$")
 # the visual report's page template, embedded in the library (engine/report/template/)
 set(MAST_REPORT_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/engine/report/template)
 set(MAST_REPORT_TEMPLATE_CPP ${CMAKE_BINARY_DIR}/generated/report_template.cpp)
@@ -42,22 +58,31 @@ add_custom_command(OUTPUT ${MAST_REPORT_TEMPLATE_CPP}
           ${MAST_REPORT_TEMPLATE_DIR}/report.js ${CMAKE_SOURCE_DIR}/engine/report/embed_template.cmake
   COMMENT "Embedding the report template" VERBATIM)
 set_source_files_properties(${MAST_REPORT_TEMPLATE_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
-add_library(mast_objects OBJECT ${MAST_ENGINE_SOURCES} ${MAST_REPORT_TEMPLATE_CPP})
-target_include_directories(mast_objects PUBLIC
+
+add_library(mast_core OBJECT ${MAST_CORE_SOURCES})
+target_include_directories(mast_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/engine>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
-target_compile_options(mast_objects PRIVATE ${MAST_WARNINGS})
-target_link_libraries(mast_objects PUBLIC PkgConfig::ODE PkgConfig::CCD PkgConfig::NLOPT
-                      Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(mast_core PUBLIC PkgConfig::ODE PkgConfig::CCD Eigen3::Eigen)
+add_library(mast_io OBJECT ${MAST_IO_SOURCES} ${MAST_REPORT_TEMPLATE_CPP})
+target_link_libraries(mast_io PUBLIC mast_core nlohmann_json::nlohmann_json)
+add_library(mast_campaigns OBJECT ${MAST_CAMPAIGN_SOURCES})
+target_link_libraries(mast_campaigns PUBLIC mast_io PkgConfig::NLOPT)
+set(MAST_LAYERS mast_core mast_io mast_campaigns)
+set(MAST_LAYER_OBJECTS $<TARGET_OBJECTS:mast_core> $<TARGET_OBJECTS:mast_io>
+    $<TARGET_OBJECTS:mast_campaigns>)
+foreach(layer ${MAST_LAYERS})
+  target_compile_options(${layer} PRIVATE ${MAST_WARNINGS})
+endforeach()
 
-add_library(mast_static STATIC $<TARGET_OBJECTS:mast_objects>)
+add_library(mast_static STATIC ${MAST_LAYER_OBJECTS})
 set_target_properties(mast_static PROPERTIES OUTPUT_NAME mast)
-target_link_libraries(mast_static PUBLIC mast_objects)
+target_link_libraries(mast_static PUBLIC ${MAST_LAYERS})
 
-add_library(mast_shared SHARED $<TARGET_OBJECTS:mast_objects>)
+add_library(mast_shared SHARED ${MAST_LAYER_OBJECTS})
 set_target_properties(mast_shared PROPERTIES OUTPUT_NAME mast VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR})
-target_link_libraries(mast_shared PUBLIC mast_objects)
+target_link_libraries(mast_shared PUBLIC ${MAST_LAYERS})
 
 # the command line
 file(GLOB MAST_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
@@ -129,10 +154,15 @@ foreach(test_source ${MAST_TEST_SOURCES})
   endif()
 endforeach()
 
+# the core layer includes no JSON, file or process header (and nothing of the layers above)
+add_test(NAME layers.core_is_pure
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_SOURCE_DIR}/test/layers/check_core_includes.cmake)
+
 # --- the C ABI (bindings_c/include/mast/mast.h): libmast.so exports only mast_ symbols -------
 # the engine objects are hidden; the ABI functions are marked MAST_API, and a version script
 # keeps the standard library's template instantiations local too
-set_target_properties(mast_objects PROPERTIES CXX_VISIBILITY_PRESET hidden
+set_target_properties(${MAST_LAYERS} PROPERTIES CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 target_sources(mast_shared PRIVATE bindings_c/mast_c.cpp)
 target_compile_options(mast_shared PRIVATE ${MAST_WARNINGS})

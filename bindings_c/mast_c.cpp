@@ -748,7 +748,7 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
   mast::CampaignOptions c;
   c.scenario_path = path.empty() ? std::string()
                                  : std::filesystem::absolute(path).lexically_normal().string();
-  c.scenario_digest = mast::text_digest(text);
+  c.scenario_digest = mast::inputs_digest(text, r.referenced_files);
   c.seed = opt.seed;
   c.run_begin = 0;
   c.run_end = opt.runs;

@@ -114,7 +114,7 @@ std::shared_ptr<const Scenario> load_with_digest(const std::string& path, std::s
     print_load_errors(path, r.errors);
     return nullptr;
   }
-  digest = text_digest(r.text);
+  digest = inputs_digest(r.text, r.referenced_files);
   return r.scenario;
 }
 
@@ -359,8 +359,10 @@ int cmd_replay(const std::vector<std::string>& args) {
     const auto nominal = load_with_digest(info.scenario_path, digest);
     if (!nominal) return kInvalidInput;
     if (digest != info.scenario_digest) {
-      std::fprintf(stderr, "mast replay: %s has changed since the campaign (digest %s, campaign %s)\n",
-                   printable(info.scenario_path).c_str(), digest.c_str(), info.scenario_digest.c_str());
+      std::fprintf(stderr, "mast replay: %s has changed since the campaign%s (digest %s, campaign %s)\n",
+                   printable(info.scenario_path).c_str(),
+                   changed_inputs_text(info.scenario_digest, digest).c_str(), digest.c_str(),
+                   info.scenario_digest.c_str());
       return kInvalidInput;
     }
     const RunsLayout layout = runs_layout(*nominal);

@@ -16,6 +16,7 @@
 #include "output/run_outputs.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/requirements.hpp"
+#include "scenario/validate.hpp"
 #include "sim/simulation.hpp"
 
 namespace mast::cli {
@@ -42,7 +43,8 @@ constexpr const char* kHelp =
     "written atomically. A DIR that holds outputs of a previous run is refused (exit 2).\n"
     "\n"
     "  --force               replace the outputs of a previous run in DIR\n"
-    "  --t-end S             stop at S seconds instead of the scenario's end time\n"
+    "  --t-end S             end at S seconds instead of the scenario's end time (the\n"
+    "                        scenario's rules hold for it: at most 1e7 s, samples, steps)\n"
     "  --fail-on-collision   exit 1 when any pair collided (geometry or collision spheres)\n"
     "  --fail-on-requirement exit 4 when a requirement of /requirements failed (summary.json)\n"
     "  --brute-force         the benchmark baseline: a fixed 1 ms step throughout, every\n"
@@ -151,9 +153,17 @@ int cmd_run(const std::vector<std::string>& args) {
     return kInvalidInput;
   }
   if (ra->t_end_s) {
-    // a shorter run of the same scenario (events after the new end do not happen)
+    // the same scenario with another end time (events after it do not happen), checked by
+    // the rules every scenario obeys (scenario/validate.hpp)
     auto sc = std::make_shared<Scenario>(*r.scenario);
-    sc->sim.t_end_s = std::min(sc->sim.t_end_s, *ra->t_end_s);
+    sc->sim.t_end_s = *ra->t_end_s;
+    const std::vector<Diagnostic> bad = validate(*sc);
+    if (!bad.empty()) {
+      char given[64];
+      std::snprintf(given, sizeof given, "%.12g", *ra->t_end_s);
+      print_load_errors(ra->scenario + " with --t-end " + given, bad);
+      return kInvalidInput;
+    }
     r.scenario = sc;
   }
   if (!prepare_out_dir("run", ra->out_dir, run_output_names(), ra->force)) return kInvalidInput;

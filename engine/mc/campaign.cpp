@@ -16,6 +16,7 @@
 #include "mc/campaign_files.hpp"
 #include "mc/dir_lock.hpp"
 #include "output/run_outputs.hpp"
+#include "scenario/load_scenario.hpp"
 
 namespace mast {
 
@@ -42,8 +43,8 @@ KeptRows rows_to_keep(const fs::path& path, const std::string& header, std::int6
   while (std::getline(in, line) && !in.eof()) {  // eof: a last line without its newline
     if (!k.header) {
       if (line != header)
-        throw std::runtime_error("--resume: the runs.csv header in " + dir.string() +
-                                 " does not match the scenario");
+        throw ResumeMismatch("--resume: the runs.csv header in " + dir.string() +
+                             " does not match the scenario");
       k.header = true;
       k.bytes = line.size() + 1;
       continue;
@@ -89,8 +90,9 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
     const CampaignInfo old = read_campaign_info(dir.string());
     if (old.seed != info.seed || old.scenario_digest != info.scenario_digest ||
         old.run_begin != info.run_begin || old.run_end != info.run_end)
-      throw std::runtime_error("--resume: " + dir.string() +
-                               " holds a different campaign (seed, scenario or run range)");
+      throw ResumeMismatch(
+          "--resume: " + dir.string() + " holds a different campaign (seed, scenario or run range)" +
+          changed_inputs_text(old.scenario_digest, info.scenario_digest));
     const KeptRows k = rows_to_keep(runs_path, header, opt.run_begin, dir);
     if (k.header) {
       fs::resize_file(runs_path, k.bytes);

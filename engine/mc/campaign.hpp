@@ -13,14 +13,23 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/text_digest.hpp"
 #include "mc/campaign_workers.hpp"
 #include "mc/runs_table.hpp"
 #include "scenario/scenario.hpp"
 
 namespace mast {
+
+/// A campaign directory that --resume cannot continue: another seed, scenario (or an input it
+/// reads), run range or runs.csv header.
+class ResumeMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Progress of a campaign, reported after every row written.
 struct CampaignProgress {
@@ -106,7 +115,6 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
 std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir,
                              bool caller_holds_lock = false);
 
-/// FNV-1a 64-bit digest of a text, as 16 hex digits.
-std::string text_digest(const std::string& text);
+
 
 }  // namespace mast

@@ -32,17 +32,6 @@ std::string campaign_json(const CampaignInfo& c) {
   return j.dump(2) + "\n";
 }
 
-std::string text_digest(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 CampaignInfo read_campaign_info(const std::string& dir) {
   const fs::path p = fs::path(dir) / "campaign.json";
   std::ifstream in(p, std::ios::binary);

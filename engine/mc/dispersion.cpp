@@ -4,9 +4,24 @@
 #include <cstdio>
 #include <map>
 
+#include "scenario/validate.hpp"
+
 namespace mast {
 
 namespace {
+
+// a standard normal resampled (never clamped) until |z| <= k (k <= 0: no truncation); throws
+// DispersionError after kMaxRejections draws beyond k (a k far below kMinTruncateSigma)
+double truncated_normal(DrawEngine& rng, double k) {
+  for (int attempt = 0; attempt <= kMaxRejections; ++attempt) {
+    const double z = rng.normal();
+    if (!(k > 0.0) || std::abs(z) <= k) return z;
+  }
+  char k_text[32];
+  std::snprintf(k_text, sizeof k_text, "%g", k);
+  throw DispersionError(std::string("truncate_sigma ") + k_text + ": more than " +
+                        std::to_string(kMaxRejections) + " draws in a row fell beyond it");
+}
 
 struct ParameterInfo {
   DispersedParameter p;
@@ -70,12 +85,35 @@ bool actuator_applies(DispersedParameter p, const ActuatorSpec& a) {
   return a.model == ActuatorModel::kStroke;
 }
 
+// the rules of validate() for what a draw changes
+bool mass_valid(const MassProperties& mp) {
+  Diagnostics diag;
+  validate_mass(mp, "", diag);
+  return diag.empty();
+}
+bool actuator_valid(const ActuatorSpec& a) {
+  Diagnostics diag;
+  validate_actuator(a, "", diag);
+  return diag.empty();
+}
+bool separation_valid(const Scenario& sc, size_t payload) {
+  Diagnostics diag;
+  validate_separation(sc, payload, diag);
+  validate_release_before_end(sc, payload, diag);
+  return diag.empty();
+}
+bool aocs_valid(const AocsSpec& a) {
+  Diagnostics diag;
+  validate_aocs(a, diag);
+  return diag.empty();
+}
+
 // a normal draw around the current value, resampled until accept() holds
 template <class Accept>
 double draw_scalar(DrawEngine& rng, double current, double sigma_abs, double k, Accept accept,
                    DrawRecord& rec, const std::string& name) {
   for (int attempt = 0; attempt <= kMaxRejections; ++attempt) {
-    const double v = current + sigma_abs * rng.truncated_normal(k);
+    const double v = current + sigma_abs * truncated_normal(rng, k);
     if (accept(v)) return v;
     ++rec.other_rejections;
   }
@@ -204,10 +242,8 @@ std::vector<std::string> dispersion_value_names(const Scenario& sc) {
   return out;
 }
 
-std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+std::uint64_t aocs_noise_seed(std::uint64_t run_seed) {
+  return mix64(run_seed ^ 0xA0C5A0C5A0C5A0C5ull);
 }
 
 std::uint64_t run_seed(std::uint64_t campaign_seed, std::int64_t run) {
@@ -216,49 +252,16 @@ std::uint64_t run_seed(std::uint64_t campaign_seed, std::int64_t run) {
   return mix64(s ^ mix64(static_cast<std::uint64_t>(run) + 0xD1B54A32D192ED03ull));
 }
 
-std::uint64_t DrawEngine::next_u64() {
-  state_ += 0x9E3779B97F4A7C15ull;
-  return mix64(state_);
-}
-
-double DrawEngine::uniform() {
-  for (;;) {
-    const double u = static_cast<double>(next_u64() >> 11) * 0x1.0p-53;
-    if (u > 0.0) return u;
-  }
-}
-
-double DrawEngine::normal() {
-  for (;;) {
-    const double u = 2.0 * uniform() - 1.0;
-    const double v = 2.0 * uniform() - 1.0;
-    const double s = u * u + v * v;
-    if (s > 0.0 && s < 1.0) return u * std::sqrt(-2.0 * std::log(s) / s);
-  }
-}
-
-double DrawEngine::truncated_normal(double k) {
-  for (int attempt = 0; attempt <= kMaxRejections; ++attempt) {
-    const double z = normal();
-    if (!(k > 0.0) || std::abs(z) <= k) return z;
-  }
-  char k_text[32];
-  std::snprintf(k_text, sizeof k_text, "%g", k);
-  throw DispersionError(std::string("truncate_sigma ") + k_text + ": more than " +
-                        std::to_string(kMaxRejections) + " draws in a row fell beyond it");
-}
-
 namespace {
 
 // the draws of apply_dispersions; entry is the index of the entry being drawn
-std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaign_seed,
-                                       std::int64_t run, DrawRecord& out, std::size_t& entry) {
+std::shared_ptr<Scenario> draw_entries(const Scenario& sc, DrawEngine& rng, DrawRecord& out,
+                                       std::size_t& entry) {
   auto d = std::make_shared<Scenario>(sc);
-  out = DrawRecord{};
-  out.seed = run_seed(campaign_seed, run);
-  DrawEngine rng(out.seed);
+  // the run's AOCS sensing noise: a stream of its own from the run's seed (replay and the C
+  // ABI's draw K reproduce it; every run of a campaign gets other noise)
+  d->aocs.noise_seed = aocs_noise_seed(out.seed);
   std::map<std::string, int> used;
-  const double t_end = sc.sim.t_end_s;
   for (size_t ei = 0; ei < sc.dispersions.entries.size(); ++ei) {
     entry = ei;
     const DispersionEntry& e = sc.dispersions.entries[ei];
@@ -277,7 +280,12 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
       switch (e.parameter) {
         case DispersedParameter::kMassKg: {
           mp.mass_kg = draw_scalar(rng, mp.mass_kg, sigma_of(nominal.mass.mass_kg), k,
-                                   [](double v) { return v > 0.0; }, out, names[0]);
+                                   [&](double v) {
+                                     MassProperties c = mp;
+                                     c.mass_kg = v;
+                                     return mass_valid(c);
+                                   },
+                                   out, names[0]);
           record(0, mp.mass_kg);
           break;
         }
@@ -297,9 +305,11 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
                                     ": the inertia tensor stayed unphysical over " +
                                     std::to_string(kMaxRejections) + " draws");
             const Vec3 cur = moi ? cur_moi : cur_poi;
-            for (int c = 0; c < 3; ++c) v[c] = cur[c] + sigma_of(nom[c]) * rng.truncated_normal(k);
+            for (int c = 0; c < 3; ++c) v[c] = cur[c] + sigma_of(nom[c]) * truncated_normal(rng, k);
             drawn = moi ? inertia_from_moi_poi(v, cur_poi) : inertia_from_moi_poi(cur_moi, v);
-            if (inertia_violation(drawn).empty()) break;
+            MassProperties c = mp;
+            c.inertia_cog_kgm2 = drawn;
+            if (mass_valid(c)) break;
             ++out.inertia_rejections;
           }
           mp.inertia_cog_kgm2 = drawn;
@@ -308,7 +318,14 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
         }
         case DispersedParameter::kCogBodyM: {
           for (int c = 0; c < 3; ++c) {
-            mp.cog_body_m[c] += sigma_of(nominal.mass.cog_body_m[c]) * rng.truncated_normal(k);
+            mp.cog_body_m[c] = draw_scalar(rng, mp.cog_body_m[c],
+                                           sigma_of(nominal.mass.cog_body_m[c]), k,
+                                           [&](double v) {
+                                             MassProperties cand = mp;
+                                             cand.cog_body_m[c] = v;
+                                             return mass_valid(cand);
+                                           },
+                                           out, names[static_cast<size_t>(c)]);
             record(static_cast<size_t>(c), mp.cog_body_m[c]);
           }
           break;
@@ -317,7 +334,7 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
           // a rotation vector of three normals (body axes), turned after the nominal attitude
           Vec3 rot_deg;
           for (int c = 0; c < 3; ++c) {
-            rot_deg[c] = e.sigma * rng.truncated_normal(k);
+            rot_deg[c] = e.sigma * truncated_normal(rng, k);
             record(static_cast<size_t>(c), rot_deg[c]);
           }
           const Vec3 rot = rot_deg * kDegToRad;
@@ -329,7 +346,7 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
           Vec3& w = initial_rate(*d, b);
           const Vec3& w0 = initial_rate(sc, b);
           for (int c = 0; c < 3; ++c) {
-            const double dps = w[c] / kDegToRad + sigma_of(w0[c] / kDegToRad) * rng.truncated_normal(k);
+            const double dps = w[c] / kDegToRad + sigma_of(w0[c] / kDegToRad) * truncated_normal(rng, k);
             w[c] = dps * kDegToRad;
             record(static_cast<size_t>(c), dps);
           }
@@ -349,7 +366,17 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
                                 : e.parameter == DispersedParameter::kAocsDampingRatio
                                       ? a0.damping_ratio
                                       : a0.rate_time_constant_s;
-          v = draw_scalar(rng, v, sigma_of(v0), k, [](double x) { return x > 0.0; }, out, names[0]);
+          v = draw_scalar(rng, v, sigma_of(v0), k,
+                          [&](double x) {
+                            AocsSpec c = a;
+                            (e.parameter == DispersedParameter::kAocsNaturalFrequencyRadps
+                                 ? c.natural_frequency_radps
+                             : e.parameter == DispersedParameter::kAocsDampingRatio
+                                 ? c.damping_ratio
+                                 : c.rate_time_constant_s) = x;
+                            return aocs_valid(c);
+                          },
+                          out, names[0]);
           record(0, v);
           break;
         }
@@ -357,26 +384,36 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
           Vec3& lim = d->aocs.torque_limit_nm;
           for (int c = 0; c < 3; ++c) {
             lim[c] = draw_scalar(rng, lim[c], sigma_of(sc.aocs.torque_limit_nm[c]), k,
-                                 [](double x) { return x > 0.0; }, out, names[static_cast<size_t>(c)]);
+                                 [&](double x) {
+                                   AocsSpec cand = d->aocs;
+                                   cand.torque_limit_nm[c] = x;
+                                   return aocs_valid(cand);
+                                 },
+                                 out, names[static_cast<size_t>(c)]);
             record(static_cast<size_t>(c), lim[c]);
           }
           break;
         }
         case DispersedParameter::kTSepS:
         case DispersedParameter::kTActS: {
-          SeparationSpec& s = d->payloads[static_cast<size_t>(b - 1)].separation;
-          const SeparationSpec& s0 = sc.payloads[static_cast<size_t>(b - 1)].separation;
-          if (e.parameter == DispersedParameter::kTSepS) {
-            s.t_sep_s = draw_scalar(rng, s.t_sep_s, sigma_of(s0.t_sep_s), k,
-                                    [&](double v) { return v >= 0.0 && v + s.t_act_s < t_end; },
-                                    out, names[0]);
-            record(0, s.t_sep_s);
-          } else {
-            s.t_act_s = draw_scalar(rng, s.t_act_s, sigma_of(s0.t_act_s), k,
-                                    [&](double v) { return v >= 0.0 && s.t_sep_s + v < t_end; },
-                                    out, names[0]);
-            record(0, s.t_act_s);
-          }
+          const size_t pi = static_cast<size_t>(b - 1);
+          SeparationSpec& s = d->payloads[pi].separation;
+          const SeparationSpec& s0 = sc.payloads[pi].separation;
+          // the candidate is tried in place (the drawn scenario is checked as it would run)
+          double& value = e.parameter == DispersedParameter::kTSepS ? s.t_sep_s : s.t_act_s;
+          const double before = value;
+          const double nominal_time =
+              e.parameter == DispersedParameter::kTSepS ? s0.t_sep_s : s0.t_act_s;
+          const double drawn = draw_scalar(rng, before, sigma_of(nominal_time), k,
+                                           [&](double v) {
+                                             value = v;
+                                             const bool ok = separation_valid(*d, pi);
+                                             value = before;
+                                             return ok;
+                                           },
+                                           out, names[0]);
+          value = drawn;
+          record(0, value);
           break;
         }
         case DispersedParameter::kStrokeM:
@@ -390,16 +427,29 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
             ActuatorSpec& a = acts[i];
             if (e.parameter == DispersedParameter::kFMaxN) {
               a.f_max_n = draw_scalar(rng, a.f_max_n, sigma_of(acts0[i].f_max_n), k,
-                                      [](double v) { return v > 0.0; }, out, names[n]);
+                                      [&](double v) {
+                                        ActuatorSpec c = a;
+                                        c.f_max_n = v;
+                                        return actuator_valid(c);
+                                      },
+                                      out, names[n]);
               record(n++, a.f_max_n);
             } else if (e.parameter == DispersedParameter::kFkN) {
               a.f_k_n = draw_scalar(rng, a.f_k_n, sigma_of(acts0[i].f_k_n), k,
-                                    [&](double v) { return v > 0.0 && v - a.k_npm * a.stroke_m >= 0.0; },
+                                    [&](double v) {
+                                      ActuatorSpec c = a;
+                                      c.f_k_n = v;
+                                      return actuator_valid(c);
+                                    },
                                     out, names[n]);
               record(n++, a.f_k_n);
             } else {
               a.stroke_m = draw_scalar(rng, a.stroke_m, sigma_of(acts0[i].stroke_m), k,
-                                       [&](double v) { return v > 0.0 && a.f_k_n - a.k_npm * v >= 0.0; },
+                                       [&](double v) {
+                                         ActuatorSpec c = a;
+                                         c.stroke_m = v;
+                                         return actuator_valid(c);
+                                       },
                                        out, names[n]);
               record(n++, a.stroke_m);
             }
@@ -416,15 +466,32 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, std::uint64_t campaig
 
 std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t campaign_seed,
                                             std::int64_t run, DrawRecord& out) {
-  std::size_t entry = 0;
-  try {
-    return draw_entries(sc, campaign_seed, run, out, entry);
-  } catch (const DispersionError& err) {
-    // name the entry of the dispersions section that cannot be drawn
-    const DispersionEntry& e = sc.dispersions.entries[entry];
-    throw DispersionError("/dispersions/" + std::to_string(entry) + " (target \"" + e.target +
-                          "\", parameter " + dispersed_parameter_name(e.parameter) +
-                          "): " + err.what());
+  out = DrawRecord{};
+  out.seed = run_seed(campaign_seed, run);
+  DrawEngine rng(out.seed);
+  // each draw obeys its own rules already; the rules across values (the separation step
+  // against a drawn stroke and mass, the work bounds) are validate()'s: a drawn scenario that
+  // breaks one is drawn again, whole, from the run's continuing stream
+  for (int attempt = 0;; ++attempt) {
+    std::size_t entry = 0;
+    std::shared_ptr<Scenario> d;
+    out.values.clear();
+    try {
+      d = draw_entries(sc, rng, out, entry);
+    } catch (const DispersionError& err) {
+      // name the entry of the dispersions section that cannot be drawn
+      const DispersionEntry& e = sc.dispersions.entries[entry];
+      throw DispersionError("/dispersions/" + std::to_string(entry) + " (target \"" + e.target +
+                            "\", parameter " + dispersed_parameter_name(e.parameter) +
+                            "): " + err.what());
+    }
+    const std::vector<Diagnostic> bad = validate(*d);
+    if (bad.empty()) return d;
+    ++out.other_rejections;
+    if (attempt >= kMaxRejections)
+      throw DispersionError("more than " + std::to_string(kMaxRejections) +
+                            " drawn scenarios in a row broke a rule; the last: " +
+                            diagnostics_text(bad));
   }
 }
 

@@ -12,7 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "mc/dispersion_spec.hpp"
+#include "core/draw_engine.hpp"
+#include "scenario/dispersion_spec.hpp"
 #include "scenario/scenario.hpp"
 
 namespace mast {
@@ -36,28 +37,11 @@ std::vector<std::string> dispersion_value_names(const Scenario& sc, const Disper
 /// runs.csv): entries in file order, matched bodies in scenario order, components in order.
 std::vector<std::string> dispersion_value_names(const Scenario& sc);
 
-/// The 64-bit splitmix64 finaliser (a bijective mixer).
-std::uint64_t mix64(std::uint64_t z);
 /// The seed of run `run` of a campaign.
 std::uint64_t run_seed(std::uint64_t campaign_seed, std::int64_t run);
-
-/// A seeded generator: splitmix64 stream, uniforms in (0, 1), standard normals (Marsaglia polar
-/// method; one normal per accepted pair, the second is discarded so every draw starts fresh).
-class DrawEngine {
- public:
-  explicit DrawEngine(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next_u64();
-  /// Uniform in the open interval (0, 1), 53 bits.
-  double uniform();
-  /// Standard normal.
-  double normal();
-  /// Standard normal resampled (never clamped) until |z| <= k; k <= 0: no truncation. Throws
-  /// DispersionError after kMaxRejections draws beyond k (a k far below kMinTruncateSigma).
-  double truncated_normal(double k);
-
- private:
-  std::uint64_t state_;
-};
+/// The seed of a run's AOCS sensing noise (/aocs/sensing/seed of the drawn scenario), from
+/// the run's seed.
+std::uint64_t aocs_noise_seed(std::uint64_t run_seed);
 
 /// What one run drew.
 struct DrawRecord {
@@ -68,7 +52,8 @@ struct DrawRecord {
   /// Draws rejected because the inertia tensor was not physical (the tensor was redrawn).
   std::int64_t inertia_rejections = 0;
   /// Draws rejected by the other rules (mass, forces, stroke > 0; times >= 0, release before
-  /// the end; F_k - k L_f >= 0).
+  /// the end; F_k - k L_f >= 0), and whole drawn scenarios drawn again because they broke a
+  /// rule of validate() across values (the separation step resolving a drawn stroke).
   std::int64_t other_rejections = 0;
 };
 
@@ -85,8 +70,9 @@ constexpr int kMaxRejections = 10000;
 constexpr double kMinTruncateSigma = 0.1;
 
 /// The scenario of run `run`: a copy of sc with every dispersion drawn and applied. Records the
-/// drawn values in out (cleared first). Throws DispersionError if a draw keeps breaking its
-/// rules.
+/// drawn values in out (cleared first); the AOCS sensing noise is seeded from the run's seed
+/// (aocs_noise_seed). Each drawn value is re-drawn until the rules of scenario/validate.hpp
+/// hold for it; throws DispersionError if a draw keeps breaking them.
 std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t campaign_seed,
                                             std::int64_t run, DrawRecord& out);
 

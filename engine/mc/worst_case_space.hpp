@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "mc/dispersion_spec.hpp"
+#include "scenario/dispersion_spec.hpp"
 #include "scenario/scenario.hpp"
 
 namespace mast {

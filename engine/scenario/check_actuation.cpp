@@ -8,7 +8,7 @@
 #include <string>
 
 #include "scenario/assembly.hpp"
-#include "scenario/read_sections.hpp"
+#include "scenario/validate.hpp"
 
 namespace mast::detail {
 

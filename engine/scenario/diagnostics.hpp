@@ -17,6 +17,9 @@ struct Diagnostic {
 /// (core/printable.hpp).
 std::string format_diagnostic(const Diagnostic& d);
 
+/// A number as messages show it (12 significant digits).
+std::string format_number(double v);
+
 class Diagnostics {
  public:
   void add(std::string path, std::string message) {

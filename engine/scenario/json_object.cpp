@@ -8,13 +8,6 @@ namespace mast {
 
 using nlohmann::json;
 
-std::string format_number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
 namespace {
 
 const char* type_name(const json& j) {

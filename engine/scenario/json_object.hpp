@@ -13,8 +13,6 @@
 
 namespace mast {
 
-/// Formats a number for a message ("-1", "0.25", "1e+20").
-std::string format_number(double v);
 
 class JsonObject {
  public:

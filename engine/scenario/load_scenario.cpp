@@ -11,6 +11,7 @@
 #include "scenario/json_object.hpp"
 #include "scenario/names.hpp"
 #include "scenario/read_sections.hpp"
+#include "scenario/validate.hpp"
 
 namespace mast {
 
@@ -18,14 +19,13 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kMaxEndTime_s = 1e7;
-constexpr double kMaxSamples = 1e7;
-constexpr double kMaxSteps = 1e8;
-// physical bounds of one body (far beyond any launcher): they keep every sum of masses,
-// inertias and parallel-axis terms finite
-constexpr double kMaxMass_kg = 1e9;
-constexpr double kMaxInertia_kgm2 = 1e12;
-constexpr double kMaxBodyLength_m = 1e3;
+// the bounds of the rules (scenario/validate.hpp)
+using limits::kMaxBodyLength_m;
+using limits::kMaxEndTime_s;
+using limits::kMaxInertia_kgm2;
+using limits::kMaxMass_kg;
+using limits::kMaxSamples;
+using limits::kMaxSteps;
 
 // --- sections ----------------------------------------------------------------------------
 
@@ -387,7 +387,7 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
   }
   detail::check_routes_used(routes, *sc, diag);
   detail::read_sequences(top.array("separation_sequences", false), diag, *sc, t_sep_given);
-  detail::read_aocs(top, *sc, base_dir);
+  detail::read_aocs(top, *sc, base_dir, result.referenced_files);
   detail::read_collision(top, *sc);
   detail::read_dispersions(top, *sc);
   top.finish();
@@ -404,21 +404,9 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
     auto [it, inserted] = names.emplace(n, "at " + path);
     if (!inserted) diag.add(path, "duplicate body name \"" + n + "\" (also " + it->second + ")");
   }
-  // a dispenser slot holds one CubeSat (two without shapes would pass the overlap check)
-  std::map<std::pair<std::string, int>, size_t> slots;
-  for (size_t i = 0; i < sc->payloads.size(); ++i) {
-    const PayloadSpec& p = sc->payloads[i];
-    if (p.dispenser.empty()) continue;
-    auto [it, inserted] = slots.emplace(std::make_pair(p.dispenser, p.slot), i);
-    if (!inserted)
-      diag.add("/payloads/" + std::to_string(i) + "/dispenser/slot",
-               "slot " + std::to_string(p.slot) + " of dispenser \"" + p.dispenser +
-                   "\" holds payload \"" + sc->payloads[it->second].name + "\" already (/payloads/" +
-                   std::to_string(it->second) + "); a slot holds one CubeSat");
-  }
-  // the separation step must resolve every spring (cosine impulse, stroke)
-  if (diag.empty()) detail::check_step_resolves_actuators(*sc, diag);
-  if (diag.empty()) detail::check_work_bounds(*sc, diag);
+  // every rule about the values (scenario/validate.hpp), once the sections were read
+  if (diag.empty())
+    for (const Diagnostic& d : validate(*sc)) diag.add(d.path, d.message);
   // geometry at t = 0, once everything else is consistent
   if (diag.empty()) detail::check_overlaps(*sc, diag);
   if (!diag.empty()) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scenario/diagnostics.hpp"
+#include "scenario/input_digest.hpp"
 #include "scenario/scenario.hpp"
 
 namespace mast {
@@ -18,6 +19,8 @@ struct LoadResult {
   /// load_scenario_file: the file's bytes as read (for a digest of what was loaded); empty
   /// otherwise.
   std::string text;
+  /// Every other file the load read (the AOCS file), with its digest.
+  std::vector<LoadedFile> referenced_files;
   bool ok() const { return scenario != nullptr; }
 };
 

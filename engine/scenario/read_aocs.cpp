@@ -2,11 +2,13 @@
 // orbit timelines, inline or in a file of its own.
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "scenario/input_file.hpp"
 #include "scenario/load_scenario.hpp"
+#include "core/text_digest.hpp"
 #include "scenario/read_sections.hpp"
 
 namespace mast::detail {
@@ -156,7 +158,8 @@ void read_aocs_object(JsonObject& o, AocsSpec& a, const Scenario& sc, const std:
 
 }  // namespace
 
-void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir) {
+void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir,
+               std::vector<LoadedFile>& files_read) {
   const json* j = top.raw("aocs");
   if (j == nullptr) return;
   Diagnostics& diag = top.diagnostics();
@@ -197,6 +200,12 @@ void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir) {
       return;
   }
   const std::string& text = in.text;
+  // its digest: a campaign notices an edited AOCS file (mast mc --resume, mast replay)
+  // (named by its absolute path: the same file whether the scenario was named relative to the
+  // working directory or not, as a campaign's replay names it)
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  files_read.push_back({ec ? path : abs.lexically_normal().string(), text_digest(text)});
   json doc;
   if (!parse_json_checked(text, "/aocs/file:" + *file, diag, doc)) return;
   // errors in the file are reported as /aocs/file:<name>/<path in the file>

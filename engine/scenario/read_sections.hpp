@@ -10,7 +10,9 @@
 
 #include "scenario/json_object.hpp"
 #include "scenario/assembly.hpp"
+#include "scenario/load_scenario.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/validate.hpp"
 
 namespace mast::detail {
 
@@ -36,18 +38,6 @@ void read_modules(JsonObject& us_obj, UpperStageSpec& us);
 RoutingTable read_routing(const nlohmann::json* obj, Diagnostics& diag, const UpperStageSpec& us);
 /// Routes that name no payload or dispenser.
 void check_routes_used(const RoutingTable& t, const Scenario& sc, Diagnostics& diag);
-/// Time a stroke spring (force F_k - k x) takes to push mass_kg from rest over stroke_m, s.
-double stroke_duration_s(double f_k_n, double k_npm, double stroke_m, double mass_kg);
-/// /simulation/step/separation_dt_s resolves every cosine impulse and every stroke in at
-/// least 10 steps (check_actuation.cpp).
-void check_step_resolves_actuators(const Scenario& sc, Diagnostics& diag);
-/// Most pairs of shapes the monitored pairs of bodies may compare (check_work.cpp).
-constexpr double kMaxMonitoredShapePairs = 1e6;
-/// Pairs of shapes over every monitored pair of bodies: the upper stage's structure against
-/// every payload, and every two payloads (a body without shapes counts one).
-double monitored_shape_pairs(const Scenario& sc);
-/// The work the scenario asks for stays bounded (monitored_shape_pairs).
-void check_work_bounds(const Scenario& sc, Diagnostics& diag);
 /// No payload overlaps the structure or another payload at t = 0.
 void check_overlaps(const Scenario& sc, Diagnostics& diag);
 
@@ -61,7 +51,8 @@ void read_collision(JsonObject& top, Scenario& sc);
 void read_dispersions(JsonObject& top, Scenario& sc);
 
 /// /aocs: the AOCS section, inline or {"file": "..."} relative to base_dir.
-void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir);
+void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir,
+               std::vector<LoadedFile>& files_read);
 
 /// Parses the scenario's JSON text: duplicate keys are recorded in diag (with their paths) and
 /// the document is still returned; a syntax error, a nesting deeper than 64 levels or a number

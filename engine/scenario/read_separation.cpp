@@ -9,6 +9,7 @@
 
 #include "scenario/names.hpp"
 #include "scenario/read_sections.hpp"
+#include "scenario/validate.hpp"
 
 namespace mast::detail {
 
@@ -19,7 +20,7 @@ namespace {
 // an actuator must sit on the interface: within its radius of the attachment point, and on
 // its plane within this tolerance
 constexpr double kInterfacePlaneTolerance_m = 0.01;
-constexpr double kMaxImpulseDuration_s = 60.0;
+using limits::kMaxImpulseDuration_s;
 
 std::string fmtn(double v) { return format_number(v); }
 
@@ -418,14 +419,13 @@ void read_sequences(const json* arr, Diagnostics& diag, Scenario& sc,
     // a time from a sequence is checked at the sequence (none set: its error is reported)
     const bool from_sequence = !in_sequence[i].empty();
     if (from_sequence && time_path[i].empty()) continue;
-    const double t_sep = p.separation.t_sep_s;
-    const double t_rel = t_sep + p.separation.t_act_s;
-    if (sc.sim.t_end_s > 0.0 && !(t_rel < sc.sim.t_end_s))
-      diag.add(from_sequence ? time_path[i] : path + "/t_sep_s",
-               (from_sequence ? "payload \"" + p.name + "\": " : std::string()) +
-                   "separation at " + fmtn(t_sep) + " s (release at " + fmtn(t_rel) +
-                   " s) must be before the end time /simulation/t_end_s = " +
-                   fmtn(sc.sim.t_end_s) + " s");
+    if (!(sc.sim.t_end_s > 0.0)) continue;
+    // the rule is validate_release_before_end's; a time from a sequence is named there
+    Diagnostics one;
+    validate_release_before_end(sc, i, one);
+    for (const Diagnostic& d : one.items())
+      diag.add(from_sequence ? time_path[i] : d.path,
+               (from_sequence ? "payload \"" + p.name + "\": " : std::string()) + d.message);
   }
 }
 

@@ -12,7 +12,7 @@
 #include "environment/atmosphere.hpp"
 #include "environment/gravity.hpp"
 #include "geometry/shape.hpp"
-#include "mc/dispersion_spec.hpp"
+#include "scenario/dispersion_spec.hpp"
 
 namespace mast {
 

@@ -103,7 +103,7 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
 
   // the AOCS timelines
   d.aocs = AocsState{};
-  d.aocs.noise_rng.seed(sc.aocs.noise_seed);
+  d.aocs.noise = DrawEngine(sc.aocs.noise_seed);
   // (in host-driven mode the host flies the upper stage: its AOCS timeline is not run)
   if (sc.aocs.enabled && !m.options.host_driven) {
     for (size_t i = 0; i < sc.aocs.attitude.size(); ++i)

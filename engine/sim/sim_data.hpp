@@ -17,11 +17,11 @@
 // body is in ODE (OdeWorld::body_count() == 0), e.g. in a coast or free flight.
 
 #include <cstdint>
-#include <random>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "core/draw_engine.hpp"
 #include "dynamics/free_flight.hpp"
 #include "dynamics/ode_world.hpp"
 #include "dynamics/reference_orbit.hpp"
@@ -168,7 +168,9 @@ struct AocsState {
   /// Torque (body axes, N m) and thrust (ECI axes, N) held over the step.
   Vec3 torque_body_nm = Vec3::Zero();
   Vec3 thrust_eci_n = Vec3::Zero();
-  std::mt19937_64 noise_rng;
+  /// The sensing noise's generator (the project's portable normals), seeded with
+  /// /aocs/sensing/seed (a campaign's run: from the run's seed).
+  DrawEngine noise;
 };
 
 /// Host-driven mode: the prescribed segment of the upper stage's motion (ECI, its own CoG).

@@ -16,10 +16,11 @@ SensedState sense(const SimModel& m, SimData& d) {
                 ref.vel_mps + us.vel_mps};
   const AocsSpec& aocs = m.scenario.aocs;
   if (aocs.attitude_noise_rad > 0.0 || aocs.rate_noise_radps > 0.0) {
-    std::normal_distribution<double> n01(0.0, 1.0);
-    std::mt19937_64& rng = d.aocs.noise_rng;
-    const Vec3 da(n01(rng), n01(rng), n01(rng));
-    const Vec3 dw(n01(rng), n01(rng), n01(rng));
+    // six standard normals per sensing, in this order (portable: the same on every library)
+    DrawEngine& rng = d.aocs.noise;
+    Vec3 da, dw;
+    for (int k = 0; k < 3; ++k) da[k] = rng.normal();
+    for (int k = 0; k < 3; ++k) dw[k] = rng.normal();
     const Vec3 rot = aocs.attitude_noise_rad * da;
     if (rot.norm() > 0.0)
       s.quat_body_to_eci =

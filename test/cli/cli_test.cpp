@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "mc/mc_scenarios.hpp"
+#include "mc/runs_table.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -135,6 +138,29 @@ TEST_CASE("cli: run writes summary.json, trajectory.csv and events.csv") {
   CHECK(traj.find(",flier,") != std::string::npos);
 }
 
+TEST_CASE("cli: run --t-end goes through the scenario's rules") {
+  const fs::path dir = fresh_dir("cli_run_t_end");
+  const fs::path file = dir / "tiny.json";
+  write_text(file, kTiny);
+  // shorter: the run ends there (the release at 5 s does not happen before 3 s)
+  const fs::path out = dir / "short";
+  CliResult r = run_mast("run " + sh_quote(file.string()) + " --quiet --t-end 3 --out " +
+                             sh_quote(out.string()),
+                         dir);
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  const nlohmann::json summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  CHECK(summary.at("t_end_s").get<double>() == 3.0);
+  CHECK(summary.at("simulated_time_s").get<double>() == 3.0);
+  // beyond the rules' bound on the end time: exit 2 naming the value's path and the option
+  r = run_mast("run " + sh_quote(file.string()) + " --quiet --t-end 2e7 --out " +
+                   sh_quote((dir / "long").string()),
+               dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--t-end 20000000") != std::string::npos);
+  CHECK(r.err.find("/simulation/t_end_s: must be <= 10000000 s") != std::string::npos);
+  CHECK(!fs::exists(dir / "long" / "summary.json"));
+}
+
 TEST_CASE("cli: run on an invalid scenario exits 2 and writes nothing") {
   const fs::path dir = fresh_dir("cli_run_bad");
   nlohmann::json j = nlohmann::json::parse(kTiny);
@@ -147,4 +173,85 @@ TEST_CASE("cli: run on an invalid scenario exits 2 and writes nothing") {
   CHECK(r.status == 2);
   CHECK(r.err.find(file.string() + ": /simulation/t_end_s: must be > 0") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST_CASE("cli: an edited AOCS file makes mc --resume and replay refuse, naming the file") {
+  const fs::path dir = fresh_dir("cli_aocs_digest");
+  nlohmann::json j = nlohmann::json::parse(mast::test::small_campaign_scenario_json("", 30.0));
+  j["aocs"] = {{"file", "aocs.json"}};
+  write_text(dir / "scenario.json", j.dump());
+  const auto aocs = [](double wn) {
+    return nlohmann::json{{"controller", {{"natural_frequency_radps", wn}}},
+                          {"attitude", {{{"t_s", 0}, {"mode", "lvlh_hold"}}}}}
+        .dump();
+  };
+  write_text(dir / "aocs.json", aocs(0.05));
+  // the scenario named relative to the working directory (replay names it by its absolute path)
+  const std::string sc =
+      sh_quote(fs::relative(dir / "scenario.json", fs::current_path()).string());
+  const std::string out = sh_quote((dir / "camp").string());
+  CliResult r = run_mast("mc " + sc + " --runs 2 --threads 1 --quiet --out " + out, dir);
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  // unchanged inputs: resume and replay go ahead
+  r = run_mast("replay " + out + " --run 1 --quiet --out " +
+                   sh_quote((dir / "replay_ok").string()),
+               dir);
+  CHECK_MESSAGE(r.status == 0, r.err);
+  // the AOCS file changes: both refuse with exit 2 and name it
+  write_text(dir / "aocs.json", aocs(0.06));
+  r = run_mast("mc " + sc + " --runs 2 --threads 1 --quiet --resume --out " + out, dir);
+  CHECK(r.status == 2);
+  CHECK_MESSAGE(r.err.find("aocs.json changed") != std::string::npos, r.err);
+  r = run_mast("replay " + out + " --run 1 --quiet --out " +
+                   sh_quote((dir / "replay_bad").string()),
+               dir);
+  CHECK(r.status == 2);
+  CHECK_MESSAGE(r.err.find("aocs.json changed") != std::string::npos, r.err);
+}
+
+TEST_CASE("cli: a campaign with AOCS sensing noise only: its rows differ, replay gives each") {
+  const fs::path dir = fresh_dir("cli_aocs_noise");
+  nlohmann::json j = nlohmann::json::parse(mast::test::small_campaign_scenario_json("", 30.0));
+  j["aocs"] = {{"attitude", {{{"t_s", 0}, {"mode", "lvlh_hold"}}}},
+               {"sensing", {{"attitude_noise_deg", 0.5}, {"rate_noise_dps", 0.05}, {"seed", 3}}}};
+  write_text(dir / "scenario.json", j.dump());
+  const fs::path camp = dir / "camp";
+  CliResult r = run_mast("mc " + sh_quote((dir / "scenario.json").string()) +
+                             " --runs 3 --threads 1 --quiet --out " + sh_quote(camp.string()),
+                         dir);
+  REQUIRE_MESSAGE(r.status == 0, r.err);
+  // the rows without the wall-clock columns, and without the run index and seed
+  const auto rows_of = [](const std::string& csv) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(csv);
+    std::string line;
+    std::vector<std::string> header;
+    while (std::getline(in, line)) {
+      const std::vector<std::string> f = mast::split_csv_line(line);
+      if (header.empty()) {
+        header = f;
+        continue;
+      }
+      std::vector<std::string> kept;
+      for (size_t k = 2; k < f.size(); ++k)
+        if (header[k].find("wall") == std::string::npos) kept.push_back(f[k]);
+      rows.push_back(kept);
+    }
+    return rows;
+  };
+  const auto rows = rows_of(read_text(camp / "runs.csv"));
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0] != rows[1]);
+  CHECK(rows[1] != rows[2]);
+  CHECK(rows[0] != rows[2]);
+  for (int k = 0; k < 3; ++k) {
+    const fs::path out = dir / ("replay_" + std::to_string(k));
+    r = run_mast("replay " + sh_quote(camp.string()) + " --run " + std::to_string(k) +
+                     " --quiet --out " + sh_quote(out.string()),
+                 dir);
+    REQUIRE_MESSAGE(r.status == 0, r.err);
+    const auto replayed = rows_of(read_text(out / "run.csv"));
+    REQUIRE(replayed.size() == 1);
+    CHECK(replayed[0] == rows[static_cast<size_t>(k)]);
+  }
 }

@@ -282,7 +282,8 @@ TEST_CASE("campaign: the collision case with tiny dispersions collides in every 
 
 TEST_CASE("campaign: a failed run is recorded and the campaign goes on") {
   const fs::path root = fresh_dir("failure");
-  // a CoG drawn at ~1e300 m makes the state non-finite at once
+  // a CoG drawn at ~1e300 m breaks the rule of every scenario (within 1e3 m of the body): its
+  // draw is refused, the run recorded as failed
   const ScenarioFile f = scenario_file(
       root, test::small_campaign_scenario_json(
                 R"([{"target": "sat_a", "parameter": "cog_body_m", "sigma": 1e300}])"));
@@ -293,7 +294,9 @@ TEST_CASE("campaign: a failed run is recorded and the campaign goes on") {
   REQUIRE(rows.size() == 6);
   for (size_t i = 1; i < rows.size(); ++i) {
     CHECK(rows[i].rfind(std::to_string(i - 1) + ",", 0) == 0);
-    CHECK(rows[i].find(",numerical_failure,non-finite state") != std::string::npos);
+    CHECK(rows[i].find(",numerical_failure,") != std::string::npos);
+    CHECK(rows[i].find("cog_body_m") != std::string::npos);
+    CHECK(rows[i].find("more than 10000 draws broke its rules") != std::string::npos);
   }
   const nlohmann::json s = nlohmann::json::parse(read_text(root / "c" / "mc_summary.json"));
   CHECK(s["runs"]["failed"] == 5);

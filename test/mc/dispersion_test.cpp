@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mc/mc_scenarios.hpp"
+#include "mc/runs_table.hpp"
 #include "scenario/load_scenario.hpp"
 #include "scenario/loader_checks.hpp"
 #include "sim/simulation.hpp"
@@ -159,25 +160,6 @@ TEST_CASE("dispersions: sample statistics of 10,000 draws, truncation by resampl
   const Moments b = moments(m_b);
   CHECK(std::abs(b.mean - 20.0) < 3.0 * 2.0 * 0.74264 / sn);
   CHECK(b.sigma == doctest::Approx(2.0 * 0.74264).epsilon(0.03));
-}
-
-TEST_CASE("dispersions: the generator's normals (polar method) are standard") {
-  DrawEngine rng(12345);
-  constexpr int n = 200000;
-  double s1 = 0, s2 = 0, s4 = 0;
-  int beyond3 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double z = rng.normal();
-    s1 += z;
-    s2 += z * z;
-    s4 += z * z * z * z;
-    beyond3 += std::abs(z) > 3.0;
-  }
-  CHECK(std::abs(s1 / n) < 4.0 / std::sqrt(double(n)));
-  CHECK(s2 / n == doctest::Approx(1.0).epsilon(0.01));
-  CHECK(s4 / n == doctest::Approx(3.0).epsilon(0.03));
-  // P(|z| > 3) = 0.0026998
-  CHECK(double(beyond3) / n == doctest::Approx(0.0027).epsilon(0.15));
 }
 
 TEST_CASE("dispersions: inertia stays physical, rejections are counted") {
@@ -482,4 +464,34 @@ TEST_CASE("dispersions: statistics of attitude, rate and AOCS gain draws") {
   for (double v : lim_x) worst = std::max(worst, std::abs(v - 50.0));
   CHECK(worst <= 2.0 * 5.0);
   CHECK(l.sigma == doctest::Approx(5.0 * 0.87962).epsilon(0.03));
+}
+
+TEST_CASE("AOCS sensing noise: every run of a campaign gets its own, and a replay of run K "
+          "reproduces it") {
+  // only the AOCS noise varies between the runs (no dispersions)
+  nlohmann::json j = nlohmann::json::parse(mast::test::small_campaign_scenario_json("", 40.0));
+  j["aocs"] = {{"attitude", {{{"t_s", 0}, {"mode", "lvlh_hold"}}}},
+               {"sensing", {{"attitude_noise_deg", 0.5}, {"rate_noise_dps", 0.05}, {"seed", 3}}}};
+  const LoadResult r = load_scenario_text(j.dump());
+  REQUIRE_MESSAGE(r.ok(), (r.errors.empty() ? "" : format_diagnostic(r.errors[0])));
+  const RunsLayout layout = runs_layout(*r.scenario);
+  // the row without its first two fields (run index, seed)
+  auto outcome = [](const RunRow& row) {
+    const std::vector<std::string> f = split_csv_line(row.line);
+    return std::vector<std::string>(f.begin() + 2, f.end());
+  };
+  RunSimulator worker(layout);
+  const RunRow run0 = worker.run(*r.scenario, 11, 0);
+  const RunRow run1 = worker.run(*r.scenario, 11, 1);
+  const RunRow run2 = worker.run(*r.scenario, 11, 2);
+  CHECK(outcome(run0) != outcome(run1));
+  CHECK(outcome(run1) != outcome(run2));
+  // run 1 alone, in a fresh worker (as mast replay and the C ABI's draw K make it)
+  RunSimulator replay(layout);
+  CHECK(replay.run(*r.scenario, 11, 1).line == run1.line);
+  // the drawn scenario's noise seed is the run's stream, not the file's
+  DrawRecord draws;
+  const auto drawn = apply_dispersions(*r.scenario, 11, 1, draws);
+  CHECK(drawn->aocs.noise_seed == aocs_noise_seed(run_seed(11, 1)));
+  CHECK(drawn->aocs.noise_seed != 3u);
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The dispersions of a Monte Carlo campaign (paper §4.3, Table 3): plain data, part of the
-// Scenario. mc/dispersion.hpp draws and applies them.
+// Scenario. mc/dispersion.hpp (the campaigns layer) draws and applies them.
 
 #include <string>
 #include <vector>
