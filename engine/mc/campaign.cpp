@@ -177,7 +177,7 @@ CampaignProgress run_campaign(std::shared_ptr<const Scenario> scenario,
     throw std::runtime_error("runs " + std::to_string(next_write) + ".." +
                              std::to_string(opt.run_end - 1) + " were not completed");
 
-  const RunsTable t = read_runs_csv_columns(runs_path.string(), summary_column);
+  const RunsNumbers t = read_runs_csv_numbers(runs_path.string(), summary_column);
   write_file_atomically((dir / "mc_summary.json").string(),
                         campaign_summary_json(t, info, dir.string(), &scenario->requirements));
   return prog;

@@ -19,6 +19,7 @@
 
 #include "core/text_digest.hpp"
 #include "mc/campaign_workers.hpp"
+#include "mc/runs_numbers.hpp"
 #include "mc/runs_table.hpp"
 #include "scenario/scenario.hpp"
 
@@ -98,14 +99,14 @@ struct CampaignInfo {
 /// Reads DIR/campaign.json; throws std::runtime_error.
 CampaignInfo read_campaign_info(const std::string& dir);
 
-/// mc_summary.json for a runs table: "status" complete (every run of the range is in the
+/// mc_summary.json for a runs table (as numbers: read_runs_csv_numbers with summary_column): "status" complete (every run of the range is in the
 /// table) or partial (an interrupted campaign; --resume completes it); runs done and failed; collision probability per kind with
 /// a 95% Clopper-Pearson interval (over the runs that did not fail numerically); the runs
 /// needed to claim p <= 0.27% at 95% with zero collisions; per-pair clearance statistics;
 /// separation velocity and tip-off statistics per payload; the worst runs by clearance with
 /// their replay command (dir names the campaign directory in it); the close fly-bys apart
 /// from the collisions; with req, the requirements (mc/requirement_stats.hpp).
-std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
+std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info,
                                   const std::string& dir, const RequirementsSpec* req = nullptr);
 
 /// Merges shard directories (same scenario digest, seed and header; disjoint runs) into

@@ -55,7 +55,7 @@ std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::st
   const fs::path dir(out_dir);
   write_file_atomically((dir / "campaign.json").string(), campaign_json(merged));
   write_file_atomically((dir / "runs.csv").string(), text);
-  const RunsTable t = read_runs_csv_columns((dir / "runs.csv").string(), summary_column);
+  const RunsNumbers t = read_runs_csv_numbers((dir / "runs.csv").string(), summary_column);
   // the requirements come from the scenario, when it is there unchanged
   const LoadResult sc = load_scenario_file(merged.scenario_path);
   const bool same = sc.ok() && text_digest(sc.text) == merged.scenario_digest;

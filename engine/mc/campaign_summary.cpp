@@ -8,6 +8,7 @@
 #include "mc/campaign.hpp"
 #include "mc/campaign_files.hpp"
 #include "mc/requirement_stats.hpp"
+#include "mc/runs_numbers.hpp"
 #include "mc/sensitivity.hpp"
 #include "mc/statistics.hpp"
 
@@ -21,15 +22,19 @@ constexpr double kClaimP = 0.0027;
 constexpr double kConfidence = 0.95;
 constexpr size_t kWorstRuns = 10;
 
-std::int64_t count_status(const RunsTable& t, const std::string& status) {
+std::int64_t count_status(const RunsNumbers& t, McStatus status) {
   std::int64_t n = 0;
-  for (const auto& r : t.rows) n += r.size() > 2 && r[2] == status;
+  for (McStatus s : t.status) n += s == status;
   return n;
 }
 
-double parse_double(const std::string& s) {
-  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
-  return std::strtod(s.c_str(), nullptr);
+// a count column's total (empty fields count 0)
+std::int64_t column_total(const RunsNumbers& t, long c) {
+  std::int64_t n = 0;
+  if (c < 0) return n;
+  for (double x : t.values[static_cast<size_t>(c)])
+    if (std::isfinite(x)) n += std::llround(x);
+  return n;
 }
 
 ojson stats_json(const SampleStats& s, bool percentiles) {
@@ -62,15 +67,11 @@ bool summary_column(const std::string& name) {
          !ends_with(name, ".flags");
 }
 
-std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
+std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info,
                                   const std::string& dir, const RequirementsSpec* req) {
-  auto col = [&](const std::string& name) -> long {
-    for (size_t i = 0; i < t.header.size(); ++i)
-      if (t.header[i] == name) return static_cast<long>(i);
-    return -1;
-  };
-  const std::int64_t n = static_cast<std::int64_t>(t.rows.size());
-  const std::int64_t failed = count_status(t, "numerical_failure");
+  auto col = [&](const std::string& name) { return t.column(name); };
+  const std::int64_t n = static_cast<std::int64_t>(t.rows());
+  const std::int64_t failed = count_status(t, McStatus::kNumericalFailure);
   const std::int64_t evaluated = n - failed;
   ojson j;
   j["scenario"] = info.scenario_path;
@@ -79,19 +80,16 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
   // partial: an interrupted campaign (mast mc --resume completes it)
   j["status"] = n == info.run_end - info.run_begin ? "complete" : "partial";
   j["runs_planned"] = info.run_end - info.run_begin;
-  std::int64_t first = 0, last = -1, rej_inertia = 0, rej_other = 0;
+  std::int64_t first = 0, last = -1;
   if (n > 0) {
-    first = std::stoll(t.rows.front()[0]);
-    last = std::stoll(t.rows.back()[0]);
+    first = t.run.front();
+    last = t.run.back();
   }
-  const long ci = col("inertia_rejections"), co = col("other_rejections");
-  for (const auto& r : t.rows) {
-    if (ci >= 0) rej_inertia += std::stoll(r[static_cast<size_t>(ci)]);
-    if (co >= 0) rej_other += std::stoll(r[static_cast<size_t>(co)]);
-  }
+  const std::int64_t rej_inertia = column_total(t, col("inertia_rejections"));
+  const std::int64_t rej_other = column_total(t, col("other_rejections"));
   j["runs"] = {{"done", n},
-               {"ok", count_status(t, "ok")},
-               {"stopped_by_collision", count_status(t, "collision")},
+               {"ok", count_status(t, McStatus::kOk)},
+               {"stopped_by_collision", count_status(t, McStatus::kCollision)},
                {"failed", failed},
                {"first_run", first},
                {"last_run", last}};
@@ -106,13 +104,13 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
       {"any_collision", {"any_geometry", "any_constant_spheres", "any_growing_spheres"}}};
   for (const auto& [kind, cols] : kinds) {
     std::int64_t k = 0;
-    for (const auto& r : t.rows) {
-      if (r[2] == "numerical_failure") continue;
+    std::vector<long> ci;
+    for (const std::string& c : cols)
+      if (col(c) >= 0) ci.push_back(col(c));
+    for (size_t r = 0; r < t.rows(); ++r) {
+      if (t.failed(r)) continue;
       bool hit = false;
-      for (const std::string& c : cols) {
-        const long i = col(c);
-        hit = hit || (i >= 0 && r[static_cast<size_t>(i)] == "1");
-      }
+      for (long i : ci) hit = hit || t.at(r, static_cast<size_t>(i)) == 1.0;
       k += hit;
     }
     const Interval iv = clopper_pearson(k, evaluated, kConfidence);
@@ -133,33 +131,33 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
 
   // clearance per pair, and the worst runs
   const std::string min_suffix = ".min_surface_m";
-  std::vector<double> run_min(t.rows.size(), std::numeric_limits<double>::infinity());
-  std::vector<std::string> run_min_pair(t.rows.size());
+  std::vector<double> run_min(t.rows(), std::numeric_limits<double>::infinity());
+  std::vector<size_t> run_min_column(t.rows(), 0);  // the column of the run's closest pair
   ojson pairs = ojson::array();
   for (size_t c = 0; c < t.header.size(); ++c) {
     if (!ends_with(t.header[c], min_suffix)) continue;
     const std::string pair = t.header[c].substr(0, t.header[c].size() - min_suffix.size());
     std::vector<double> v;
     double worst = std::numeric_limits<double>::infinity();
-    std::string worst_run;
-    for (size_t r = 0; r < t.rows.size(); ++r) {
-      const double x = parse_double(t.rows[r][c]);
+    std::int64_t worst_run = -1;
+    for (size_t r = 0; r < t.rows(); ++r) {
+      const double x = t.at(r, c);
       if (!std::isfinite(x)) continue;
       v.push_back(x);
       if (x < worst) {
         worst = x;
-        worst_run = t.rows[r][0];
+        worst_run = t.run[r];
       }
       if (x < run_min[r]) {
         run_min[r] = x;
-        run_min_pair[r] = pair;
+        run_min_column[r] = c;
       }
     }
     if (v.empty()) continue;
     ojson p;
     p["pair"] = pair;
     p["min_surface_m"] = stats_json(sample_stats(v), true);
-    p["run_of_min"] = std::stoll(worst_run);
+    p["run_of_min"] = worst_run;
     pairs.push_back(p);
   }
   j["clearance"] = pairs;
@@ -171,11 +169,11 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
     const std::string body = t.header[c].substr(0, t.header[c].size() - vel_suffix.size());
     const long ct = col(body + ".tip_off_dps");
     std::vector<double> v, w;
-    for (const auto& r : t.rows) {
-      const double x = parse_double(r[c]);
+    for (size_t r = 0; r < t.rows(); ++r) {
+      const double x = t.at(r, c);
       if (std::isfinite(x)) v.push_back(x);
       if (ct >= 0) {
-        const double y = parse_double(r[static_cast<size_t>(ct)]);
+        const double y = t.at(r, static_cast<size_t>(ct));
         if (std::isfinite(y)) w.push_back(y);
       }
     }
@@ -186,18 +184,19 @@ std::string campaign_summary_json(const RunsTable& t, const CampaignInfo& info,
   j["separations"] = seps;
 
   std::vector<size_t> order;
-  for (size_t r = 0; r < t.rows.size(); ++r)
+  for (size_t r = 0; r < t.rows(); ++r)
     if (std::isfinite(run_min[r])) order.push_back(r);
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return run_min[a] < run_min[b]; });
   ojson worst = ojson::array();
   for (size_t i = 0; i < order.size() && i < kWorstRuns; ++i) {
-    const auto& r = t.rows[order[i]];
-    worst.push_back({{"run", std::stoll(r[0])},
-                     {"min_surface_m", run_min[order[i]]},
-                     {"pair", run_min_pair[order[i]]},
-                     {"status", r[2]},
-                     {"replay", "mast replay " + dir + " --run " + r[0]}});
+    const size_t r = order[i];
+    worst.push_back({{"run", t.run[r]},
+                     {"min_surface_m", run_min[r]},
+                     {"pair", t.header[run_min_column[r]].substr(
+                                  0, t.header[run_min_column[r]].size() - min_suffix.size())},
+                     {"status", mc_status_name(t.status[r])},
+                     {"replay", "mast replay " + dir + " --run " + std::to_string(t.run[r])}});
   }
   j["worst_runs"] = worst;
   // the requirements over the runs (mc/requirement_stats.hpp)

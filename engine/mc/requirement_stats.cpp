@@ -42,7 +42,7 @@ struct Tally {
   std::int64_t runs = 0, fail = 0;
   std::vector<double> margins, values;
   double worst_margin = std::numeric_limits<double>::infinity();
-  std::string worst_run;
+  std::int64_t worst_run = -1;
 };
 
 void add_probability(ojson& j, const Tally& t) {
@@ -63,14 +63,7 @@ struct RunVerdict {
 
 }  // namespace
 
-double field_value(const std::string& f) {
-  if (f.empty()) return std::numeric_limits<double>::quiet_NaN();
-  char* end = nullptr;
-  const double x = std::strtod(f.c_str(), &end);
-  return end == f.c_str() + f.size() ? x : std::numeric_limits<double>::quiet_NaN();
-}
-
-std::vector<RequirementMetric> requirement_metrics(const RunsTable& t) {
+std::vector<RequirementMetric> requirement_metrics(const RunsNumbers& t) {
   struct Kind {
     const char* requirement;
     const char* unit;
@@ -97,11 +90,11 @@ std::vector<RequirementMetric> requirement_metrics(const RunsTable& t) {
   return out;
 }
 
-double worst_value(const RequirementMetric& m, const std::vector<std::string>& row, int* target) {
+double worst_value(const RequirementMetric& m, const RunsNumbers& t, size_t row, int* target) {
   double worst = std::numeric_limits<double>::quiet_NaN();
   int which = -1;
   for (size_t i = 0; i < m.columns.size(); ++i) {
-    const double x = field_value(row[m.columns[i]]);
+    const double x = t.at(row, m.columns[i]);
     if (!std::isfinite(x)) continue;
     // the first target wins a tie, as in evaluate_requirements
     if (which < 0 || (m.lower_is_worse ? x < worst : x > worst)) {
@@ -113,7 +106,7 @@ double worst_value(const RequirementMetric& m, const std::vector<std::string>& r
   return worst;
 }
 
-ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, const std::string& dir) {
+ojson requirements_summary(const RunsNumbers& t, const RequirementsSpec& req, const std::string& dir) {
   const std::vector<RequirementMetric> metrics = requirement_metrics(t);
   std::vector<std::pair<std::string, double>> given;
   if (req.min_clearance_m) given.emplace_back("min_clearance_m", *req.min_clearance_m);
@@ -122,9 +115,9 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
   if (req.max_tip_off_rate_dps) given.emplace_back("max_tip_off_rate_dps", *req.max_tip_off_rate_dps);
 
   std::vector<size_t> evaluated;
-  for (size_t r = 0; r < t.rows.size(); ++r)
-    if (t.rows[r].size() > 2 && t.rows[r][2] != "numerical_failure") evaluated.push_back(r);
-  std::vector<bool> run_fails(t.rows.size(), false);
+  for (size_t r = 0; r < t.rows(); ++r)
+    if (!t.failed(r)) evaluated.push_back(r);
+  std::vector<bool> run_fails(t.rows(), false);
 
   ojson items = ojson::array();
   std::vector<std::string> failed_lines;
@@ -140,12 +133,11 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
     std::vector<Tally> per(m ? m->targets.size() : 0);
     std::vector<RunVerdict> verdicts;
     for (size_t r : evaluated) {
-      const auto& row = t.rows[r];
       ++all.runs;
       if (m == nullptr) continue;  // nothing measured: passes, as in a single run
       auto margin_of = [&](double v) { return m->lower_is_worse ? v - limit : limit - v; };
       for (size_t i = 0; i < m->columns.size(); ++i) {
-        const double x = field_value(row[m->columns[i]]);
+        const double x = t.at(r, m->columns[i]);
         if (!std::isfinite(x)) continue;
         Tally& pt = per[i];
         const double mg = margin_of(x);
@@ -154,11 +146,11 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
         pt.margins.push_back(mg);
         if (mg < pt.worst_margin) {
           pt.worst_margin = mg;
-          pt.worst_run = row[0];
+          pt.worst_run = t.run[r];
         }
       }
       int which = -1;
-      const double v = worst_value(*m, row, &which);
+      const double v = worst_value(*m, t, r, &which);
       if (which < 0) continue;
       const double mg = margin_of(v);
       all.fail += mg < 0.0;
@@ -184,14 +176,14 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
                      [](const RunVerdict& a, const RunVerdict& b) { return a.margin < b.margin; });
     ojson worst = ojson::array();
     for (size_t i = 0; i < verdicts.size() && i < kWorstRuns; ++i) {
-      const auto& row = t.rows[verdicts[i].row];
-      worst.push_back({{"run", std::stoll(row[0])},
+      const size_t row = verdicts[i].row;
+      worst.push_back({{"run", t.run[row]},
                        {"value", verdicts[i].value},
                        {"margin", verdicts[i].margin},
                        {"where", verdicts[i].where},
                        {"pass", verdicts[i].margin >= 0.0},
-                       {"status", row[2]},
-                       {"replay", "mast replay " + dir + " --run " + row[0]}});
+                       {"status", mc_status_name(t.status[row])},
+                       {"replay", "mast replay " + dir + " --run " + std::to_string(t.run[row])}});
     }
     item["worst_runs"] = worst;
     ojson targets = ojson::array();
@@ -201,7 +193,7 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
       pt["where"] = m->targets[i];
       add_probability(pt, per[i]);
       pt["margin"] = margin_stats(per[i].margins);
-      pt["run_of_min_margin"] = std::stoll(per[i].worst_run);
+      pt["run_of_min_margin"] = per[i].worst_run;
       targets.push_back(pt);
     }
     item["per_target"] = targets;
@@ -212,14 +204,14 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
                              std::to_string(all.runs) + " runs (p_fail " +
                              num(double(all.fail) / double(all.runs)) + ", 95% [" + num(iv.lo) +
                              ", " + num(iv.hi) + "]; worst " + num(w.value) + " " + item["unit"].get<std::string>() +
-                             ", " + w.where + ", run " + t.rows[w.row][0] + ")");
+                             ", " + w.where + ", run " + std::to_string(t.run[w.row]) + ")");
     }
     items.push_back(item);
   }
 
   ojson j;
   j["evaluated_runs"] = evaluated.size();
-  j["not_evaluated_numerical_failures"] = t.rows.size() - evaluated.size();
+  j["not_evaluated_numerical_failures"] = t.rows() - evaluated.size();
   Tally any;
   any.runs = static_cast<std::int64_t>(evaluated.size());
   for (size_t r : evaluated) any.fail += run_fails[r];
@@ -230,8 +222,8 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
   j["items"] = items;
   std::string verdict;
   const std::string failures =
-      t.rows.size() > evaluated.size()
-          ? " (" + std::to_string(t.rows.size() - evaluated.size()) +
+      t.rows() > evaluated.size()
+          ? " (" + std::to_string(t.rows() - evaluated.size()) +
                 " runs failed numerically and are not counted)"
           : "";
   if (given.empty()) {
@@ -253,14 +245,12 @@ ojson requirements_summary(const RunsTable& t, const RequirementsSpec& req, cons
   return j;
 }
 
-ojson close_approaches_json(const RunsTable& t, std::int64_t evaluated) {
-  long col = -1;
-  for (size_t c = 0; c < t.header.size(); ++c)
-    if (t.header[c] == "any_flyby") col = static_cast<long>(c);
+ojson close_approaches_json(const RunsNumbers& t, std::int64_t evaluated) {
+  const long col = t.column("any_flyby");
   Tally f;
   f.runs = evaluated;
-  for (const auto& r : t.rows)
-    if (col >= 0 && r[2] != "numerical_failure" && r[static_cast<size_t>(col)] == "1") ++f.fail;
+  for (size_t r = 0; r < t.rows(); ++r)
+    if (col >= 0 && !t.failed(r) && t.at(r, static_cast<size_t>(col)) == 1.0) ++f.fail;
   ojson fly;
   fly["runs"] = f.fail;
   fly["of"] = f.runs;

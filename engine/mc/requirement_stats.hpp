@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mc/runs_table.hpp"
+#include "mc/runs_numbers.hpp"
 #include "scenario/scenario.hpp"
 
 namespace mast {
@@ -31,24 +31,22 @@ struct RequirementMetric {
 };
 
 /// The three requirement metrics of a runs table (those with no column are left out).
-std::vector<RequirementMetric> requirement_metrics(const RunsTable& t);
+std::vector<RequirementMetric> requirement_metrics(const RunsNumbers& t);
 
-/// The worst value of a metric in row r over its targets (NaN when none was measured) and the
-/// target that gave it (index into targets, -1 for none).
-double worst_value(const RequirementMetric& m, const std::vector<std::string>& row, int* target);
-/// A field as a number (NaN when empty).
-double field_value(const std::string& field);
+/// The worst value of a metric in row `row` over its targets (NaN when none was measured) and
+/// the target that gave it (index into targets, -1 for none).
+double worst_value(const RequirementMetric& m, const RunsNumbers& t, size_t row, int* target);
 
 /// The requirements section of mc_summary.json: per requirement the limit, runs evaluated,
 /// passed and failed, p_fail with its 95% interval, value and margin statistics, the worst runs
 /// (replay commands name dir), and per pair or payload the same counts; the runs failing any
 /// requirement; the verdict line. Runs that failed numerically are not evaluated.
-nlohmann::ordered_json requirements_summary(const RunsTable& t, const RequirementsSpec& req,
+nlohmann::ordered_json requirements_summary(const RunsNumbers& t, const RequirementsSpec& req,
                                             const std::string& dir);
 
 /// The close approaches of mc_summary.json, apart from the collisions: the runs with a close
 /// fly-by (any_flyby) of the `evaluated` runs that did not fail, p and its 95% interval.
-nlohmann::ordered_json close_approaches_json(const RunsTable& t, std::int64_t evaluated);
+nlohmann::ordered_json close_approaches_json(const RunsNumbers& t, std::int64_t evaluated);
 
 /// Whether a requirements section says that no evaluated run failed a requirement.
 bool requirements_all_met(const nlohmann::json& requirements_section);

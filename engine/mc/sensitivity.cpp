@@ -71,7 +71,7 @@ RankCorrelation spearman(const std::vector<double>& x, const std::vector<double>
 namespace {
 
 // the drawn values: the columns between other_rejections and any_geometry
-std::vector<size_t> draw_columns(const RunsTable& t) {
+std::vector<size_t> draw_columns(const RunsNumbers& t) {
   std::vector<size_t> out;
   bool in = false;
   for (size_t c = 0; c < t.header.size(); ++c) {
@@ -86,29 +86,29 @@ std::vector<size_t> draw_columns(const RunsTable& t) {
 // metrics are measured in every run)
 class DrawRanks {
  public:
-  explicit DrawRanks(const std::vector<std::vector<double>>& drawn) : drawn_(drawn) {}
+  explicit DrawRanks(const std::vector<const std::vector<double>*>& drawn) : drawn_(drawn) {}
   const std::vector<std::vector<double>>& under(const std::vector<bool>& mask) {
     auto it = cache_.find(mask);
     if (it != cache_.end()) return it->second;
     std::vector<std::vector<double>> ranks;
-    for (const auto& d : drawn_) {
+    for (const std::vector<double>* d : drawn_) {
       std::vector<double> x;
       for (size_t i = 0; i < mask.size(); ++i)
-        if (mask[i]) x.push_back(d[i]);
+        if (mask[i]) x.push_back((*d)[i]);
       ranks.push_back(average_ranks(x));
     }
     return cache_.emplace(mask, std::move(ranks)).first->second;
   }
 
  private:
-  const std::vector<std::vector<double>>& drawn_;
+  const std::vector<const std::vector<double>*>& drawn_;
   std::map<std::vector<bool>, std::vector<std::vector<double>>> cache_;
 };
 
 // the parameters' correlations with one metric (values per evaluated row, NaN: not measured),
 // sorted by |rho|, at most top
-ojson correlate(const RunsTable& t, const std::vector<size_t>& draws, DrawRanks& ranks,
-                const std::vector<std::vector<double>>& drawn, const std::vector<double>& metric,
+ojson correlate(const RunsNumbers& t, const std::vector<size_t>& draws, DrawRanks& ranks,
+                const std::vector<const std::vector<double>*>& drawn, const std::vector<double>& metric,
                 size_t top) {
   struct Entry {
     size_t draw;
@@ -119,7 +119,7 @@ ojson correlate(const RunsTable& t, const std::vector<size_t>& draws, DrawRanks&
   std::vector<double> y;
   for (size_t i = 0; i < metric.size(); ++i) {
     bool ok = std::isfinite(metric[i]);
-    for (const auto& d : drawn) ok = ok && std::isfinite(d[i]);
+    for (const std::vector<double>* d : drawn) ok = ok && std::isfinite((*d)[i]);
     mask[i] = ok;
     if (ok) y.push_back(metric[i]);
   }
@@ -147,21 +147,31 @@ ojson correlate(const RunsTable& t, const std::vector<size_t>& draws, DrawRanks&
 
 }  // namespace
 
-ojson sensitivity_summary(const RunsTable& t, size_t top_per_target) {
+ojson sensitivity_summary(const RunsNumbers& t, size_t top_per_target) {
   std::vector<size_t> rows;
-  for (size_t r = 0; r < t.rows.size(); ++r)
-    if (t.rows[r].size() > 2 && t.rows[r][2] != "numerical_failure") rows.push_back(r);
+  for (size_t r = 0; r < t.rows(); ++r)
+    if (!t.failed(r)) rows.push_back(r);
   const std::vector<size_t> draws = draw_columns(t);
-  std::vector<std::vector<double>> drawn(draws.size(), std::vector<double>(rows.size()));
-  for (size_t d = 0; d < draws.size(); ++d)
-    for (size_t i = 0; i < rows.size(); ++i) drawn[d][i] = field_value(t.rows[rows[i]][draws[d]]);
+  // the drawn values over those rows: the table's columns themselves when no run failed (a
+  // large campaign's summary holds its columns once)
+  std::vector<std::vector<double>> filtered;
+  std::vector<const std::vector<double>*> drawn;
+  for (size_t d = 0; d < draws.size(); ++d) {
+    if (rows.size() == t.rows()) {
+      drawn.push_back(&t.values[draws[d]]);
+      continue;
+    }
+    filtered.emplace_back(rows.size());
+    for (size_t i = 0; i < rows.size(); ++i) filtered.back()[i] = t.at(rows[i], draws[d]);
+  }
+  for (const auto& f : filtered) drawn.push_back(&f);
 
   DrawRanks ranks(drawn);
   ojson metrics = ojson::array();
   for (const RequirementMetric& m : requirement_metrics(t)) {
     // the run's worst value over the targets (what the requirement judges)
     std::vector<double> worst(rows.size());
-    for (size_t i = 0; i < rows.size(); ++i) worst[i] = worst_value(m, t.rows[rows[i]], nullptr);
+    for (size_t i = 0; i < rows.size(); ++i) worst[i] = worst_value(m, t, rows[i], nullptr);
     metrics.push_back({{"metric", m.requirement},
                        {"target", "worst"},
                        {"parameters", correlate(t, draws, ranks, drawn, worst, draws.size())}});
@@ -169,7 +179,7 @@ ojson sensitivity_summary(const RunsTable& t, size_t top_per_target) {
       std::vector<double> v(rows.size());
       size_t measured = 0;
       for (size_t i = 0; i < rows.size(); ++i) {
-        v[i] = field_value(t.rows[rows[i]][m.columns[k]]);
+        v[i] = t.at(rows[i], m.columns[k]);
         measured += std::isfinite(v[i]);
       }
       if (measured < 3) continue;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mc/runs_table.hpp"
+#include "mc/runs_numbers.hpp"
 
 namespace mast {
 
@@ -36,6 +36,6 @@ double student_t_two_sided_p(double t, double df);
 /// drawn value that is constant over the runs is left out). Per metric: the parameters sorted
 /// by |rho| (all of them for the three run-level metrics, the first top_per_target for each
 /// pair and payload).
-nlohmann::ordered_json sensitivity_summary(const RunsTable& t, size_t top_per_target = 8);
+nlohmann::ordered_json sensitivity_summary(const RunsNumbers& t, size_t top_per_target = 8);
 
 }  // namespace mast

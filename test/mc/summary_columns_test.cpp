@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "mc/campaign.hpp"
@@ -40,11 +41,32 @@ TEST_CASE("campaign summary: from the summary's columns alone, equal to the whol
   CHECK(part.header[0] == "run");
   CHECK(part.header[2] == "status");
   CHECK(part.complete_bytes == full.complete_bytes);
-  const std::string expected = campaign_summary_json(full, info, "d");
-  CHECK(campaign_summary_json(part, info, "d") == expected);
+  const std::string expected = campaign_summary_json(runs_numbers(full), info, "d");
+  const RunsNumbers numbers = read_runs_csv_numbers(runs, [](const std::string& name) {
+    return name.find(".min_surface_m") != std::string::npos || name.find(".sep_vel_mps") != std::string::npos ||
+           name.find(".tip_off_dps") != std::string::npos || name.rfind("any_", 0) == 0 ||
+           name.find("rejections") != std::string::npos;
+  });
+  REQUIRE(numbers.rows() == 12);
+  CHECK(numbers.header == part.header);
+  CHECK(numbers.complete_bytes == full.complete_bytes);
+  CHECK(campaign_summary_json(numbers, info, "d") == expected);
+  CHECK(campaign_summary_json(runs_numbers(part), info, "d") == expected);
   // what run_campaign wrote is the same summary
   CHECK(test::read_text(dir / "c" / "mc_summary.json") ==
-        campaign_summary_json(full, info, (dir / "c").string(), &r.scenario->requirements));
+        campaign_summary_json(runs_numbers(full), info, (dir / "c").string(), &r.scenario->requirements));
+  // the numbers are the fields' values (17 significant digits: exact), the statuses and runs
+  const RunsNumbers all_columns = runs_numbers(full);
+  for (size_t row = 0; row < full.rows.size(); ++row) {
+    CHECK(numbers.run[row] == std::stoll(full.rows[row][0]));
+    CHECK(mc_status_name(numbers.status[row]) == full.rows[row][2]);
+    for (size_t c = 3; c < numbers.header.size(); ++c) {
+      const std::string& f = full.rows[row][static_cast<size_t>(all_columns.column(numbers.header[c]))];
+      const double x = numbers.at(row, c);
+      if (f.empty()) CHECK(std::isnan(x));
+      else CHECK(x == std::strtod(f.c_str(), nullptr));
+    }
+  }
   // a truncated last line is dropped, as by read_runs_csv
   const std::string text = test::read_text(runs);
   test::write_text(dir / "cut.csv", text.substr(0, text.size() - 7));
@@ -52,4 +74,15 @@ TEST_CASE("campaign summary: from the summary's columns alone, equal to the whol
   CHECK(cut.rows.size() == 11);
   CHECK(cut.header.size() == 3);
   CHECK(cut.complete_bytes == read_runs_csv((dir / "cut.csv").string()).complete_bytes);
+  const RunsNumbers cut_numbers = read_runs_csv_numbers((dir / "cut.csv").string(), [](const std::string&) { return false; });
+  CHECK(cut_numbers.rows() == 11);
+  CHECK(cut_numbers.complete_bytes == cut.complete_bytes);
+  // a status that is not one is an error, not a silent row
+  std::string bad = text;
+  const size_t at = bad.find(",ok,");
+  REQUIRE(at != std::string::npos);
+  bad.replace(at, 4, ",OK?,");
+  test::write_text(dir / "bad.csv", bad);
+  CHECK_THROWS_WITH_AS(read_runs_csv_numbers((dir / "bad.csv").string(), [](const std::string&) { return true; }),
+                       doctest::Contains("status 'OK?'"), std::runtime_error);
 }
