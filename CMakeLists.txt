@@ -51,11 +51,12 @@ list(FILTER MAST_CAMPAIGN_SOURCES EXCLUDE REGEX "/engine/mc/campaign_mpi(_none)?
 # the visual report's page template, embedded in the library (engine/report/template/)
 set(MAST_REPORT_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/engine/report/template)
 set(MAST_REPORT_TEMPLATE_CPP ${CMAKE_BINARY_DIR}/generated/report_template.cpp)
+file(GLOB MAST_REPORT_TEMPLATE_JS CONFIGURE_DEPENDS ${MAST_REPORT_TEMPLATE_DIR}/report_*.js)
 add_custom_command(OUTPUT ${MAST_REPORT_TEMPLATE_CPP}
   COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${MAST_REPORT_TEMPLATE_DIR} -DOUT=${MAST_REPORT_TEMPLATE_CPP}
           -P ${CMAKE_SOURCE_DIR}/engine/report/embed_template.cmake
   DEPENDS ${MAST_REPORT_TEMPLATE_DIR}/report.html ${MAST_REPORT_TEMPLATE_DIR}/report.css
-          ${MAST_REPORT_TEMPLATE_DIR}/report.js ${CMAKE_SOURCE_DIR}/engine/report/embed_template.cmake
+          ${MAST_REPORT_TEMPLATE_JS} ${CMAKE_SOURCE_DIR}/engine/report/embed_template.cmake
   COMMENT "Embedding the report template" VERBATIM)
 set_source_files_properties(${MAST_REPORT_TEMPLATE_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 

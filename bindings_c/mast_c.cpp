@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -36,6 +37,9 @@ struct mast_sim {
   bool failed = false;
   std::string failure;  // the numerical failure's message while failed
   std::size_t event_cursor = 0;
+  // the detail texts of the events returned so far, formatted from their numbers on the first
+  // request (a node's text stays put until mast_reset)
+  mutable std::map<std::size_t, std::string> event_details;
   // the Monte Carlo draw the scenario was made with (MAST_CREATE_DISPERSED; seed 0 otherwise)
   mast::DrawRecord draw;
   mutable std::string errmsg;
@@ -388,6 +392,7 @@ MAST_API mast_status mast_reset(mast_sim* sim) {
   return guarded(sim, "mast_reset", [&]() -> mast_status {
     sim->failed = false;
     sim->event_cursor = 0;
+    sim->event_details.clear();
     try {
       sim->sim->reset();
     } catch (const mast::NumericalFailure& e) {
@@ -526,13 +531,16 @@ MAST_API mast_status mast_event_count(const mast_sim* sim, int32_t* count) {
   return ok(sim);
 }
 
-static void fill_event(const mast_sim* sim, const mast::Event& e, struct mast_event* out) {
+static void fill_event(const mast_sim* sim, std::size_t k, struct mast_event* out) {
+  const mast::Event& e = sim->sim->events()[k];
   out->t_s = e.t_s;
   out->kind = event_kind_value(e.kind);
-  out->body = sim->sim->body_index(e.body);
-  out->other = e.other.empty() ? -1 : sim->sim->body_index(e.other);
+  out->body = e.body;
+  out->other = e.other;
   out->kind_name = mast::event_kind_name(e.kind);
-  out->detail = e.detail.c_str();
+  auto it = sim->event_details.find(k);
+  if (it == sim->event_details.end()) it = sim->event_details.emplace(k, mast::event_detail(e)).first;
+  out->detail = it->second.c_str();
 }
 
 MAST_API mast_status mast_event(const mast_sim* sim, int32_t k, struct mast_event* out) {
@@ -541,7 +549,7 @@ MAST_API mast_status mast_event(const mast_sim* sim, int32_t k, struct mast_even
   const auto& ev = sim->sim->events();
   if (mast_status st = check_index(sim, "mast_event", "event", k, ev.size())) return st;
   return guarded(sim, "mast_event", [&]() -> mast_status {
-    fill_event(sim, ev[static_cast<std::size_t>(k)], out);
+    fill_event(sim, static_cast<std::size_t>(k), out);
     return ok(sim);
   });
 }
@@ -554,7 +562,7 @@ MAST_API mast_status mast_next_event(mast_sim* sim, struct mast_event* out, int3
     const auto& ev = sim->sim->events();
     *got = 0;
     if (sim->event_cursor < ev.size()) {
-      fill_event(sim, ev[sim->event_cursor++], out);
+      fill_event(sim, sim->event_cursor++, out);
       *got = 1;
     }
     return ok(sim);

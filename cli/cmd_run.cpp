@@ -211,8 +211,9 @@ int cmd_run(const std::vector<std::string>& args) {
                   sim->time_s() / std::max(info.wall_time_s, 1e-9));
       for (const Event& e : sim->events())
         if (e.kind == EventKind::kCollision)
-          std::printf("  COLLISION at %.3f s: %s / %s: %s\n", e.t_s, e.body.c_str(), e.other.c_str(),
-                      e.detail.c_str());
+          std::printf("  COLLISION at %.3f s: %s / %s: %s\n", e.t_s,
+                      event_body_name(sim->scenario(), e.body).c_str(),
+                      event_body_name(sim->scenario(), e.other).c_str(), event_detail(e).c_str());
       std::printf("  %zu events, %d pairs with collision flags; outputs in %s\n",
                   sim->events().size(), collided, ra->out_dir.c_str());
     }

@@ -174,13 +174,14 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-std::string events_csv(const std::vector<Event>& events) {
+std::string events_csv(const Scenario& sc, const std::vector<Event>& events) {
   std::ostringstream s;
   s.precision(12);
   s << "t_s,event,body,other,detail\n";
   for (const Event& e : events)
-    s << e.t_s << ',' << event_kind_name(e.kind) << ',' << csv_field(e.body) << ','
-      << csv_field(e.other) << ',' << csv_field(e.detail) << '\n';
+    s << e.t_s << ',' << event_kind_name(e.kind) << ',' << csv_field(event_body_name(sc, e.body))
+      << ',' << csv_field(event_body_name(sc, e.other)) << ',' << csv_field(event_detail(e))
+      << '\n';
   return s.str();
 }
 
@@ -318,9 +319,9 @@ std::string summary_json(const Simulation& sim, const RunInfo& info) {
   for (const Event& e : sim.events())
     events.push_back({{"t_s", e.t_s},
                       {"event", event_kind_name(e.kind)},
-                      {"body", e.body},
-                      {"other", e.other},
-                      {"detail", e.detail}});
+                      {"body", event_body_name(sim.scenario(), e.body)},
+                      {"other", event_body_name(sim.scenario(), e.other)},
+                      {"detail", event_detail(e)}});
   j["events"] = events;
   return j.dump(2) + "\n";
 }
@@ -365,13 +366,13 @@ std::string summary_json_before_start(const Scenario& sc, const RunInfo& info) {
 
 void write_failed_run_files(const std::string& dir, const Scenario& sc, const RunInfo& info) {
   const std::filesystem::path d(dir);
-  write_file_atomically((d / "events.csv").string(), events_csv({}));
+  write_file_atomically((d / "events.csv").string(), events_csv(Scenario{}, {}));
   write_file_atomically((d / "summary.json").string(), summary_json_before_start(sc, info));
 }
 
 void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info) {
   const std::filesystem::path d(dir);
-  write_file_atomically((d / "events.csv").string(), events_csv(sim.events()));
+  write_file_atomically((d / "events.csv").string(), events_csv(sim.scenario(), sim.events()));
   write_file_atomically((d / "separations.csv").string(), separations_csv(sim));
   write_file_atomically((d / "joint_loads.csv").string(), joint_loads_csv(sim));
   write_file_atomically((d / "summary.json").string(), summary_json(sim, info));

@@ -74,8 +74,9 @@ struct RunInfo {
 /// std::runtime_error.
 void write_file_atomically(const std::string& path, const std::string& text);
 
-/// events.csv: t_s, event, body, other, detail.
-std::string events_csv(const std::vector<Event>& events);
+/// events.csv: t_s, event, body, other, detail (the bodies' names from the scenario, the
+/// detail formatted from the event's numbers).
+std::string events_csv(const Scenario& sc, const std::vector<Event>& events);
 /// separations.csv: per payload, times, separation velocity (ECI and attachment frame),
 /// tip-off rates and attachment drift.
 std::string separations_csv(const Simulation& sim);

@@ -9,8 +9,8 @@ namespace mast {
 
 void apply_attitude_command(const SimModel& m, SimData& d, int index) {
   d.aocs.attitude_cmd = m.scenario.aocs.attitude[static_cast<size_t>(index)];
-  add_event(m, d, EventKind::kAttitudeMode, 0,
-            std::string("attitude mode ") + attitude_mode_name(d.aocs.attitude_cmd.mode));
+  add_event(d, EventKind::kAttitudeMode, 0, EventVariant::kNone,
+            static_cast<int>(d.aocs.attitude_cmd.mode));
 }
 
 void start_burn(const SimModel& m, SimData& d, int index) {
@@ -20,10 +20,10 @@ void start_burn(const SimModel& m, SimData& d, int index) {
   a.burn = index;
   a.burn_dv_achieved_eci_mps.setZero();
   const double f = m.scenario.aocs.thrust_n;
-  std::ostringstream text;
   if (cmd.mode == OrbitMode::kBoost) {
     a.burn_end_s = d.t_s + cmd.duration_s;
-    text << "boost " << event_number(f) << " N for " << event_number(cmd.duration_s) << " s";
+    add_event(d, EventKind::kManoeuvreStart, 0, EventVariant::kBoost, index,
+              {f, cmd.duration_s});
   } else {
     // a finite burn along the commanded change; it lasts |dv| m / F
     const BodyStateEci us = body_state_eci(d, 0);
@@ -32,16 +32,15 @@ void start_burn(const SimModel& m, SimData& d, int index) {
                         : cmd.dv_mps;
     a.burn_dir_eci = dv.normalized();
     a.burn_end_s = d.t_s + dv.norm() * control_inertial(m, d).mass_kg / f;
-    text << "delta-v " << event_number(dv.norm()) << " m/s, burn "
-         << event_number(a.burn_end_s - d.t_s) << " s";
+    add_event(d, EventKind::kManoeuvreStart, 0, EventVariant::kDeltaV, index,
+              {dv.norm(), a.burn_end_s - d.t_s});
   }
   schedule_action(d, a.burn_end_s, ActionKind::kBurnEnd, 0, index);
-  add_event(m, d, EventKind::kManoeuvreStart, 0, text.str());
 }
 
-void end_burn(const SimModel& m, SimData& d) {
-  add_event(m, d, EventKind::kManoeuvreEnd, 0,
-            "achieved delta-v " + event_number(d.aocs.burn_dv_achieved_eci_mps.norm(), 9) + " m/s");
+void end_burn(const SimModel& /*m*/, SimData& d) {
+  add_event(d, EventKind::kManoeuvreEnd, 0, EventVariant::kNone, d.aocs.burn,
+            {d.aocs.burn_dv_achieved_eci_mps.norm()});
   d.aocs.burn = -1;
   d.aocs.thrust_eci_n.setZero();
 }

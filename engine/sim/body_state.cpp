@@ -119,8 +119,18 @@ void schedule_action(SimData& d, double t_s, ActionKind kind, int body, int inde
   d.actions.insert({t_s, d.action_seq++, kind, body, index});
 }
 
-void add_event(const SimModel& m, SimData& d, EventKind kind, int b, const std::string& detail) {
-  d.events.push_back({d.t_s, kind, body_name(m.scenario, b), body_name(m.scenario, 0), detail});
+void add_event(SimData& d, EventKind kind, int b, EventVariant variant, int index,
+               std::initializer_list<double> values) {
+  Event e;
+  e.t_s = d.t_s;
+  e.kind = kind;
+  e.variant = variant;
+  e.body = b;
+  e.other = 0;
+  e.index = index;
+  int k = 0;
+  for (double v : values) e.value[k++] = v;
+  d.events.push_back(e);
 }
 
 std::string event_number(double v, int precision) {

@@ -2,6 +2,7 @@
 // Where the bodies of a run are: the queries every stage shares, over (model, data). A body's
 // state follows from its group's (sim_data.hpp); nothing here changes the run.
 
+#include <initializer_list>
 #include <string>
 
 #include "sim/sim_data.hpp"
@@ -44,9 +45,11 @@ const InertialParams& control_inertial(const SimModel& m, const SimData& d);
 
 /// Puts an action on the calendar.
 void schedule_action(SimData& d, double t_s, ActionKind kind, int body, int index = 0);
-/// Records an event about a body now (the other body is the upper stage).
-void add_event(const SimModel& m, SimData& d, EventKind kind, int body, const std::string& detail);
-/// A number as the event texts write it (6 significant digits unless told).
+/// Records an event about a body now (the other body is the upper stage): its variant, index
+/// and numbers (sim/events.hpp says what they mean per kind).
+void add_event(SimData& d, EventKind kind, int body, EventVariant variant = EventVariant::kNone,
+               int index = -1, std::initializer_list<double> values = {});
+/// A number as the messages write it (6 significant digits unless told).
 std::string event_number(double v, int precision = 6);
 
 }  // namespace mast

@@ -113,8 +113,8 @@ void release(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   w.remove_joint(pr.fixed);
   pr.fixed = kNoOde;
   pr.phase = PayloadPhase::kReleased;
-  add_event(m, d, EventKind::kJointDestroyed, b,
-            "attachment drift " + event_number(pr.result.attachment_drift_m) + " m");
+  add_event(d, EventKind::kJointDestroyed, b, EventVariant::kNone, -1,
+            {pr.result.attachment_drift_m});
   if (spec.rail) {
     const Vec3 axis = us.state.quat_body_to_eci * spec.rail->axis_us;
     pr.slider = w.add_slider_joint(us.ode_body, pg.ode_body, axis);
@@ -130,13 +130,12 @@ void release(const SimModel& m, SimData& d, OdeWorld& w, int b) {
     const Vec3 p = world_point(us, specs[k].pos_us_m);
     ar.anchor_pl_m =
         pg.mass.cog_body_m + pg.state.quat_body_to_eci.conjugate() * (p - pg.state.pos_m);
-    add_event(m, d, EventKind::kActuatorStart, b,
-              "actuator " + std::to_string(k) +
-                  (specs[k].model == ActuatorModel::kCosine
-                       ? " (cosine) F_max " + event_number(specs[k].f_max_n) + " N for " +
-                             event_number(specs[k].t_impulse_s) + " s"
-                       : " (stroke) F_k " + event_number(specs[k].f_k_n) + " N over " +
-                             event_number(specs[k].stroke_m) + " m"));
+    if (specs[k].model == ActuatorModel::kCosine)
+      add_event(d, EventKind::kActuatorStart, b, EventVariant::kCosine, static_cast<int>(k),
+                {specs[k].f_max_n, specs[k].t_impulse_s});
+    else
+      add_event(d, EventKind::kActuatorStart, b, EventVariant::kStroke, static_cast<int>(k),
+                {specs[k].f_k_n, specs[k].stroke_m});
     if (specs[k].model == ActuatorModel::kCosine)
       schedule_action(d, d.t_s + specs[k].t_impulse_s, ActionKind::kActuatorEnd, b,
                       static_cast<int>(k));
@@ -164,9 +163,8 @@ void to_free_flight(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   r.rate_rel_body_radps = pl.rate_body_radps - pl.quat_body_to_eci.conjugate() *
                                                    (us.quat_body_to_eci * us.rate_body_radps);
   d.separation_results.push_back(r);
-  add_event(m, d, EventKind::kFreeFlight, b,
-            "separation velocity " + event_number(r.rel_vel_eci_mps.norm()) + " m/s, tip-off " +
-                event_number(r.rate_body_radps.norm() * kRadToDeg) + " deg/s");
+  add_event(d, EventKind::kFreeFlight, b, EventVariant::kNone, -1,
+            {r.rel_vel_eci_mps.norm(), r.rate_body_radps.norm() * kRadToDeg});
 }
 
 void update_stack_mass(const SimModel& m, SimData& d) {

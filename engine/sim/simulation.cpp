@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "scenario/validate.hpp"
 #include "sim/assemble.hpp"
 #include "sim/body_state.hpp"
 #include "sim/host_driven.hpp"
@@ -11,8 +12,23 @@
 
 namespace mast {
 
+namespace {
+
+// the scenario obeys every rule of validate() (the loader, the draws and --t-end apply them;
+// a scenario built in code is checked here)
+const std::shared_ptr<const Scenario>& checked(const std::shared_ptr<const Scenario>& sc) {
+  if (!sc) throw std::invalid_argument("Simulation: no scenario");
+  const std::vector<Diagnostic> bad = validate(*sc);
+  if (!bad.empty())
+    throw std::invalid_argument("Simulation: the scenario breaks its rules: " +
+                                diagnostics_text(bad));
+  return sc;
+}
+
+}  // namespace
+
 Simulation::Simulation(std::shared_ptr<const Scenario> scenario, SimulationOptions options)
-    : scenario_(std::move(scenario)), options_(options) {
+    : scenario_(checked(scenario)), options_(options) {
   if (options_.host_driven && options_.brute_force)
     throw std::logic_error("host-driven mode is not available with the brute-force baseline");
   assemble();
@@ -37,7 +53,7 @@ void Simulation::reset() {
 }
 
 void Simulation::reset(std::shared_ptr<const Scenario> scenario) {
-  scenario_ = std::move(scenario);
+  scenario_ = checked(scenario);
   reset();
 }
 

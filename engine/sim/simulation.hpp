@@ -24,7 +24,8 @@ namespace mast {
 
 class Simulation {
  public:
-  /// Assembles the scenario at t = 0. The scenario must have passed the loader's validation.
+  /// Assembles the scenario at t = 0. Throws std::invalid_argument, naming every broken rule,
+  /// when the scenario breaks a rule of validate() (scenario/validate.hpp).
   explicit Simulation(std::shared_ptr<const Scenario> scenario, SimulationOptions options = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -32,8 +33,9 @@ class Simulation {
 
   /// Back to t = 0, as just assembled.
   void reset();
-  /// Back to t = 0 with another (valid) scenario, e.g. a campaign's next run: the ODE world
-  /// and the buffers are reused; the result equals a new Simulation's bit for bit.
+  /// Back to t = 0 with another scenario, e.g. a campaign's next run: the ODE world and the
+  /// buffers are reused; the result equals a new Simulation's bit for bit. Throws like the
+  /// constructor (the Simulation is unchanged then).
   void reset(std::shared_ptr<const Scenario> scenario);
   const SimulationOptions& options() const { return options_; }
   /// One step of the multi-rate policy (stops exactly on events, outputs and t_end).

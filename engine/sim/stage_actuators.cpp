@@ -68,9 +68,8 @@ void actuators_to_ode(const SimModel& m, SimData& d, OdeWorld& w, double t0, dou
         // the stroke ends inside this kick window: this was the last kick
         if (tb < tau1 - now) {
           ar.done = true;
-          add_event(m, d, EventKind::kActuatorEnd, b,
-                    "actuator " + std::to_string(k) + " (stroke) end of stroke " +
-                        event_number(a.stroke_m) + " m at t = " + event_number(t0 + tb, 12) + " s");
+          add_event(d, EventKind::kActuatorEnd, b, EventVariant::kStroke, static_cast<int>(k),
+                    {a.stroke_m, t0 + tb});
         }
       }
       // the pair acts at one point (the contact on the payload): no spurious net torque

@@ -69,13 +69,15 @@ void update_clearance(const SimModel& m, SimData& d) {
   for (int i : touched) {
     const PairState& p = d.clearance.pairs()[static_cast<size_t>(i)];
     const Vec3& c = p.contact_point_eci_m;
-    std::ostringstream text;
-    text.precision(9);
-    text << "contact at ECI [" << c.x() << ", " << c.y() << ", " << c.z()
-         << "] m, surface distance " << p.surface_distance_m << " m, relative velocity "
-         << p.contact_rel_vel_mps.norm() << " m/s";
-    d.events.push_back({d.t_s, EventKind::kCollision, body_name(m.scenario, p.b),
-                        body_name(m.scenario, p.a), text.str()});
+    Event e;
+    e.t_s = d.t_s;
+    e.kind = EventKind::kCollision;
+    e.body = p.b;
+    e.other = p.a;
+    const double values[5] = {c.x(), c.y(), c.z(), p.surface_distance_m,
+                              p.contact_rel_vel_mps.norm()};
+    for (int v = 0; v < 5; ++v) e.value[v] = values[v];
+    d.events.push_back(e);
     if (!m.scenario.collision.continue_after_collision) d.stopped = true;
   }
 }

@@ -25,9 +25,8 @@ void actuator_end(const SimModel& m, SimData& d, int b, int index) {
                     index);
   } else if (ar.active && !ar.done) {
     ar.done = true;
-    add_event(m, d, EventKind::kActuatorEnd, b,
-              "actuator " + std::to_string(index) + " (cosine) impulse " +
-                  event_number(cosine_total_impulse_ns(spec)) + " N s");
+    add_event(d, EventKind::kActuatorEnd, b, EventVariant::kCosine, index,
+              {cosine_total_impulse_ns(spec)});
   }
 }
 
@@ -52,9 +51,8 @@ void rail_exits(const SimModel& m, SimData& d, OdeWorld& w, double t1) {
                           world_point_velocity(us, spec.attachment->point_us_m))
                              .dot(axis);
     pr.result.t_rail_exit_s = speed > 0.0 ? t1 - (travel - spec.rail->length_m) / speed : t1;
-    add_event(m, d, EventKind::kRailExit, b,
-              "left the rail at t = " + event_number(pr.result.t_rail_exit_s, 12) + " s, " +
-                  event_number(speed) + " m/s along it");
+    add_event(d, EventKind::kRailExit, b, EventVariant::kNone, -1,
+              {pr.result.t_rail_exit_s, speed});
   }
 }
 
@@ -75,9 +73,8 @@ void run_due_actions(const SimModel& m, SimData& d, OdeWorld& w) {
         break;
       case ActionKind::kCommand:
         if (pr.phase == PayloadPhase::kJointed)
-          add_event(m, d, EventKind::kSeparationCommand, a.body,
-                    "release after t_act = " +
-                        event_number(m.scenario.payloads[a.body - 1].separation.t_act_s) + " s");
+          add_event(d, EventKind::kSeparationCommand, a.body, EventVariant::kTimeline, -1,
+                    {m.scenario.payloads[a.body - 1].separation.t_act_s});
         break;
       case ActionKind::kRelease:
         if (pr.phase == PayloadPhase::kJointed) release(m, d, w, a.body);
@@ -132,7 +129,7 @@ bool command_separation(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   for (auto it = d.actions.begin(); it != d.actions.end();)
     it = (it->body == b && it->kind != ActionKind::kActuatorEnd) ? d.actions.erase(it)
                                                                  : std::next(it);
-  add_event(m, d, EventKind::kSeparationCommand, b, "commanded by the host");
+  add_event(d, EventKind::kSeparationCommand, b, EventVariant::kHost);
   release(m, d, w, b);
   d.payloads[b].result.t_command_s = d.t_s;
   finish_separations(m, d, w);

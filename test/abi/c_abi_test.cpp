@@ -57,9 +57,9 @@ void check_same_records(const mast::Simulation& ref, const mast_sim* sim) {
     CHECK(ev.t_s == e.t_s);
     CHECK(std::string(ev.kind_name) == mast::event_kind_name(e.kind));
     CHECK(ev.kind == static_cast<int32_t>(e.kind));
-    CHECK(ev.body == ref.body_index(e.body));
-    CHECK(ev.other == (e.other.empty() ? -1 : ref.body_index(e.other)));
-    CHECK(std::string(ev.detail) == e.detail);
+    CHECK(ev.body == e.body);
+    CHECK(ev.other == e.other);
+    CHECK(std::string(ev.detail) == mast::event_detail(e));
   }
   REQUIRE(mast_separation_count(sim, &n) == MAST_OK);
   REQUIRE(static_cast<size_t>(n) == ref.separations().size());

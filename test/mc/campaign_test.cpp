@@ -1,6 +1,6 @@
 // Campaigns: runs.csv independent of the worker count and of shards, replay equals its row,
 // resume after an interruption equals the uninterrupted campaign, collisions and their
-// Clopper-Pearson interval, failed runs recorded; the statistics helpers.
+// Clopper-Pearson interval, failed runs recorded (the statistics helpers: statistics_test.cpp).
 
 #include <chrono>
 #include <csignal>
@@ -86,38 +86,6 @@ std::vector<std::string> lines_of(const std::string& text) {
 int run_cli(const std::string& args) { return mast::test::mast_exit_status(args); }
 
 }  // namespace
-
-TEST_CASE("statistics: regularized incomplete beta, Clopper-Pearson, runs needed") {
-  // I_x(1, 1) = x; I_x(a, 1) = x^a; I_x(1, b) = 1 - (1 - x)^b; I_0.5(a, a) = 0.5
-  CHECK(regularized_incomplete_beta(0.3, 1, 1) == doctest::Approx(0.3).epsilon(1e-13));
-  CHECK(regularized_incomplete_beta(0.3, 3, 1) == doctest::Approx(0.027).epsilon(1e-13));
-  CHECK(regularized_incomplete_beta(0.3, 1, 4) == doctest::Approx(1 - std::pow(0.7, 4)).epsilon(1e-13));
-  CHECK(regularized_incomplete_beta(0.5, 7.5, 7.5) == doctest::Approx(0.5).epsilon(1e-13));
-  // binomial tail: I_p(k, n - k + 1) = P(X >= k), n = 10, k = 3, p = 0.2: 0.3222004736
-  CHECK(regularized_incomplete_beta(0.2, 3, 8) == doctest::Approx(0.3222004736).epsilon(1e-9));
-  for (std::int64_t n : {1, 5, 20, 100, 1109}) {
-    const Interval zero = clopper_pearson(0, n);
-    CHECK(zero.lo == 0.0);
-    CHECK(zero.hi == doctest::Approx(1.0 - std::pow(0.025, 1.0 / double(n))).epsilon(1e-10));
-    const Interval all = clopper_pearson(n, n);
-    CHECK(all.hi == 1.0);
-    CHECK(all.lo == doctest::Approx(std::pow(0.025, 1.0 / double(n))).epsilon(1e-10));
-  }
-  // 3 of 10 (R binom.test): [0.06673951, 0.65245285]
-  const Interval mid = clopper_pearson(3, 10);
-  CHECK(mid.lo == doctest::Approx(0.06673951).epsilon(1e-7));
-  CHECK(mid.hi == doctest::Approx(0.65245285).epsilon(1e-7));
-  // (1 - 0.0027)^n <= 0.05: 1108 runs leave 0.050004, 1109 runs 0.049869
-  CHECK(runs_needed_zero_events(0.0027, 0.95) == 1109);
-  CHECK(std::pow(1 - 0.0027, 1108) > 0.05);
-  CHECK(std::pow(1 - 0.0027, 1109) <= 0.05);
-  const SampleStats s = sample_stats({5, 1, 4, 2, 3});
-  CHECK(s.min == 1);
-  CHECK(s.p50 == 3);
-  CHECK(s.p5 == doctest::Approx(1.2));
-  CHECK(s.mean == 3);
-  CHECK(s.sigma == doctest::Approx(std::sqrt(2.5)));
-}
 
 TEST_CASE("campaign: runs.csv is the same with 1 and 2 workers and with merged shards") {
   const fs::path root = fresh_dir("threads");

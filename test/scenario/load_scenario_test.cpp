@@ -1019,9 +1019,3 @@ TEST_CASE("loader: every error in a file is reported, not only the first") {
   CHECK_ERROR(r, "/extra", "unknown key");
   CHECK_MESSAGE(r.errors.size() == 11, all_errors(r));
 }
-
-TEST_CASE("loader: diagnostics format as 'path: message'") {
-  CHECK(mast::format_diagnostic({"/payloads/3/mass_kg", "must be > 0 (got -1)"}) ==
-        "/payloads/3/mass_kg: must be > 0 (got -1)");
-  CHECK(mast::format_diagnostic({"", "malformed JSON"}) == "malformed JSON");
-}

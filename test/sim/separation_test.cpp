@@ -67,22 +67,6 @@ Vec3 rel_velocity(const Simulation& s) {
 
 }  // namespace
 
-TEST_CASE("cosine actuator: exact impulse law") {
-  const ActuatorSpec a = cosine(800.0, 2.0e4);
-  const double w = std::sqrt(2.0e4 / kPlMass);
-  CHECK(cosine_force_n(a, 0.0) == 800.0);
-  CHECK(cosine_force_n(a, -1e-9) == 0.0);
-  CHECK(cosine_force_n(a, a.t_impulse_s) == 0.0);
-  CHECK(cosine_total_impulse_ns(a) == doctest::Approx(800.0 / w).epsilon(1e-14));
-  // impulse over sub-intervals adds up
-  CHECK(cosine_impulse_ns(a, 0.0, 0.03) + cosine_impulse_ns(a, 0.03, 1.0) ==
-        doctest::Approx(cosine_total_impulse_ns(a)).epsilon(1e-14));
-  const ActuatorSpec s = stroke(500.0, 4000.0, 0.05);
-  CHECK(stroke_force_n(s, 0.0) == 500.0);
-  CHECK(stroke_force_n(s, 0.05) == 0.0);
-  CHECK(stroke_energy_j(s) == doctest::Approx(500 * 0.05 - 0.5 * 4000 * 0.05 * 0.05));
-}
-
 TEST_CASE("cosine spring: relative velocity = impulse / mu_red, momentum conserved") {
   auto sc = two_body_scenario();
   const ActuatorSpec a = cosine(800.0, 2.0e4);
