@@ -96,8 +96,8 @@ std::optional<RunArgs> parse(const std::vector<std::string>& args) {
       r.force = true;
     } else if (a == "--t-end" && i + 1 < args.size()) {
       double t = 0.0;
-      if (!parse_positive(args[++i], t)) {
-        std::fprintf(stderr, "mast run: --t-end needs a positive number of seconds (got '%s')\n",
+      if (!parse_positive(args[++i], t) || t < limits::kMinEndTime_s) {
+        std::fprintf(stderr, "mast run: --t-end needs a number of seconds >= 1e-06 (got '%s')\n",
                      printable(args[i]).c_str());
         return std::nullopt;
       }

@@ -3,6 +3,7 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
@@ -15,6 +16,32 @@ namespace mast {
 namespace {
 
 constexpr double kErp = 0.2;  // ODE's default error reduction
+
+// bounds of what a step may read: far beyond any launcher (the loader allows 1e9 kg and
+// 1e12 kg m^2 per body) yet far below the overflow of ODE's products (a drag of 1e600 N, a
+// dispersed mass of 4e299 kg reached dWorldStep and aborted the process)
+constexpr double kStepMaxMass_kg = 1e12;
+constexpr double kStepMaxInertia_kgm2 = 1e18;
+constexpr double kStepMaxForce_n = 1e20;
+constexpr double kStepMaxTorque_nm = 1e20;
+
+bool finite3(const dReal* v) {
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+// the norm without overflow of the squares (a torque of 1e300 N m reads as 1e300, not inf)
+double norm3(const dReal* v) {
+  const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  if (!(m > 0.0) || !std::isfinite(m)) return m + std::abs(v[0] + v[1] + v[2]);
+  const double x = v[0] / m, y = v[1] / m, z = v[2] / m;
+  return m * std::sqrt(x * x + y * y + z * z);
+}
+
+std::string format_g(const char* what, double v, const char* unit) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s %g %s", what, v, unit);
+  return buf;
+}
 
 [[noreturn]] void throw_ode(int errnum, const char* msg, va_list ap) {
   char buf[512];
@@ -213,6 +240,26 @@ void OdeWorld::clear() {
 
 int OdeWorld::body_count() const {
   return static_cast<int>(impl_->bodies.size());
+}
+
+std::string OdeWorld::step_input_fault(OdeBody handle) const {
+  dBodyID b = impl_->body(handle);
+  dMass m;
+  dBodyGetMass(b, &m);
+  if (!std::isfinite(m.mass) || !(m.mass > 0.0) || m.mass > kStepMaxMass_kg)
+    return format_g("mass", m.mass, "kg");
+  for (int i = 0; i < 12; ++i)
+    if (!std::isfinite(m.I[i]) || std::abs(m.I[i]) > kStepMaxInertia_kgm2)
+      return format_g("inertia entry", m.I[i], "kg m^2");
+  if (!finite3(dBodyGetPosition(b))) return "non-finite position";
+  if (!finite3(dBodyGetLinearVel(b))) return "non-finite velocity";
+  const dReal* q = dBodyGetQuaternion(b);
+  if (!finite3(q) || !std::isfinite(q[3])) return "non-finite orientation";
+  if (!finite3(dBodyGetAngularVel(b))) return "non-finite body rate";
+  const double f = norm3(dBodyGetForce(b)), t = norm3(dBodyGetTorque(b));
+  if (!(f <= kStepMaxForce_n)) return format_g("force", f, "N");
+  if (!(t <= kStepMaxTorque_nm)) return format_g("torque", t, "N m");
+  return "";
 }
 
 void OdeWorld::step(double dt_s, double nominal_dt_s) {

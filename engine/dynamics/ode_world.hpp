@@ -8,6 +8,7 @@
 // copyable data.
 
 #include <memory>
+#include <string>
 
 #include "dynamics/free_flight.hpp"
 #include "dynamics/rigid_state.hpp"
@@ -74,6 +75,12 @@ class OdeWorld {
   void clear();
   /// Number of bodies in the world.
   int body_count() const;
+  /// What of body b the next step could not take: the first of its mass, inertia, position,
+  /// velocity, orientation, body rate, accumulated force and torque that is non-finite or
+  /// absurd (mass <= 0 or > 1e12 kg, an inertia entry > 1e18 kg m^2, a force or torque above
+  /// 1e20 N, N m), e.g. "force nan N"; empty when b can be stepped. (ODE reports a NaN from
+  /// inside dWorldStep, where no exception can pass, so the step's inputs are checked first.)
+  std::string step_input_fault(OdeBody b) const;
   /// Advances the world by dt_s with dWorldStep (deterministic; QuickStep is not used).
   /// The joints' error reduction is scaled by dt_s / nominal_dt_s (at most 1), so that a step
   /// shorter than the nominal one does not correct joint drift with a large velocity (ODE

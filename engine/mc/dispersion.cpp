@@ -279,6 +279,7 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, DrawEngine& rng, Draw
       MassProperties& mp = body.mass;
       switch (e.parameter) {
         case DispersedParameter::kMassKg: {
+          // mass_valid bounds it (a sigma of 1e300 drew 4e299 kg)
           mp.mass_kg = draw_scalar(rng, mp.mass_kg, sigma_of(nominal.mass.mass_kg), k,
                                    [&](double v) {
                                      MassProperties c = mp;
@@ -481,9 +482,10 @@ std::shared_ptr<Scenario> apply_dispersions(const Scenario& sc, std::uint64_t ca
     } catch (const DispersionError& err) {
       // name the entry of the dispersions section that cannot be drawn
       const DispersionEntry& e = sc.dispersions.entries[entry];
-      throw DispersionError("/dispersions/" + std::to_string(entry) + " (target \"" + e.target +
-                            "\", parameter " + dispersed_parameter_name(e.parameter) +
-                            "): " + err.what());
+      // (no comma or quote: the message is a runs.csv field)
+      throw DispersionError("/dispersions/" + std::to_string(entry) + " (" +
+                            dispersed_parameter_name(e.parameter) + " of " + e.target + "): " +
+                            err.what());
     }
     const std::vector<Diagnostic> bad = validate(*d);
     if (bad.empty()) return d;

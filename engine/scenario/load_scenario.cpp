@@ -26,22 +26,32 @@ using limits::kMaxInertia_kgm2;
 using limits::kMaxMass_kg;
 using limits::kMaxSamples;
 using limits::kMaxSteps;
+constexpr double kMaxDragCoefficient = 100.0;
+constexpr double kMaxDragArea_m2 = 1e6;
 
 // --- sections ----------------------------------------------------------------------------
 
 void read_body(JsonObject& o, BodySpec& b) {
   detail::read_mass_properties(o, b.mass);
   detail::read_shapes(o.array("shapes", false), o.path_of("shapes"), o.diagnostics(), b.shapes);
+  // bounded (a flat plate has cd ~2.2; 1e6 m^2 is a square kilometre): cd 1e300 on 1e300 m^2
+  // gave a drag force of 1e600 N
   const auto cd = o.number("cd", false);
-  if (o.check_positive("cd", cd) && cd) b.drag.cd = *cd;
+  if (o.check_positive("cd", cd) && o.check_range("cd", cd, 0.0, kMaxDragCoefficient) && cd)
+    b.drag.cd = *cd;
   const auto area = o.number("drag_area_m2", false);
-  if (o.check_non_negative("drag_area_m2", area) && area) b.drag.area_m2 = *area;
+  if (o.check_non_negative("drag_area_m2", area) &&
+      o.check_range("drag_area_m2", area, 0.0, kMaxDragArea_m2) && area)
+    b.drag.area_m2 = *area;
 }
 
 void read_simulation(JsonObject& o, SimulationSpec& sim) {
   const auto t_end = o.number("t_end_s", true);
   if (o.check_positive("t_end_s", t_end) && t_end) {
-    if (*t_end > kMaxEndTime_s)
+    if (*t_end < limits::kMinEndTime_s)
+      o.error("t_end_s", "must be >= " + format_number(limits::kMinEndTime_s) + " s (got " +
+                             format_number(*t_end) + ")");
+    else if (*t_end > kMaxEndTime_s)
       o.error("t_end_s", "must be <= " + format_number(kMaxEndTime_s) + " s (got " +
                              format_number(*t_end) + ")");
     else

@@ -33,6 +33,9 @@ void validate_simulation(const SimulationSpec& sim, Diagnostics& diag) {
   const double t_end = sim.t_end_s;
   if (!(t_end > 0.0))
     diag.add("/simulation/t_end_s", "must be > 0 (got " + num(t_end) + ")");
+  else if (t_end < kMinEndTime_s)
+    diag.add("/simulation/t_end_s",
+             "must be >= " + num(kMinEndTime_s) + " s (got " + num(t_end) + ")");
   else if (t_end > kMaxEndTime_s)
     diag.add("/simulation/t_end_s",
              "must be <= " + num(kMaxEndTime_s) + " s (got " + num(t_end) + ")");

@@ -16,6 +16,8 @@ namespace mast {
 /// Bounds of the rules (far beyond any launcher: they keep every sum of masses, inertias and
 /// parallel-axis terms finite, and every run bounded in steps and samples).
 namespace limits {
+/// Shortest run, s (the smallest coast step; 1e-200 s sent a step ODE cannot take).
+constexpr double kMinEndTime_s = 1e-6;
 constexpr double kMaxEndTime_s = 1e7;
 constexpr double kMaxSamples = 1e7;
 constexpr double kMaxSteps = 1e8;

@@ -1,11 +1,13 @@
-// The checks stage: a non-finite or runaway state stops the run with a NumericalFailure that
-// names the body; and the relative frame is re-centred when the upper composite drifts far.
+// The checks stage: a non-finite or runaway state, or a body below the Earth's surface, stops
+// the run with a NumericalFailure that names the body; and the relative frame is re-centred
+// when the upper composite drifts far.
 
 #include <sstream>
 #include <string>
 
 #include "core/errors.hpp"
 #include "sim/body_state.hpp"
+#include "sim/ground_check.hpp"
 #include "sim/stages.hpp"
 
 namespace mast {
@@ -26,6 +28,7 @@ void check_state(const SimModel& m, const SimData& d, double t_s) {
     (what << ... << parts);
     throw NumericalFailure(who, t_s, what.str());
   };
+  const CartesianState ref = d.ref.state();
   for (const Group& g : d.groups) {
     if (g.members.empty()) continue;
     const RigidState& s = g.state;
@@ -42,8 +45,8 @@ void check_state(const SimModel& m, const SimData& d, double t_s) {
     if (s.rate_body_radps.norm() > kRunawayRate_radps)
       fail(who, "runaway body rate of ", who, " at t = ", t_s, " s: ", s.rate_body_radps.norm(),
            " rad/s (limit ", kRunawayRate_radps, " rad/s)");
+    check_above_ground(who, t_s, ref.pos_m + s.pos_m, m.scenario.sim.gravity.earth);
   }
-  const CartesianState ref = d.ref.state();
   if (!ref.pos_m.allFinite() || !ref.vel_mps.allFinite() ||
       ref.pos_m.norm() < 0.1 * m.scenario.sim.gravity.earth.radius_m) {
     std::ostringstream what;

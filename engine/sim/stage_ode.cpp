@@ -1,8 +1,13 @@
 // The ODE stage: one dWorldStep of the bodies hosted in ODE, the exact advance of their spin
 // angular momentum, and the joint loads read from ODE's feedback.
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "sim/body_state.hpp"
 #include "sim/host_driven.hpp"
+#include "sim/ode_step_guard.hpp"
 #include "sim/stages.hpp"
 
 namespace mast {
@@ -53,6 +58,12 @@ void ode_begin_step(SimData& d) {
 void ode_step(const SimModel& m, SimData& d, OdeWorld& w, double t0, double t1,
               const RigidState& host_t1) {
   if (m.options.host_driven) prepare_kinematic_stage(d, w, t0, t1, host_t1);
+  // nothing non-finite may enter ODE (its errors cannot pass through dWorldStep)
+  std::vector<std::pair<OdeBody, const std::string*>> in_ode;
+  for (const Group& g : d.groups)
+    if (g.ode_body != kNoOde && !g.members.empty())
+      in_ode.emplace_back(g.ode_body, &body_name(m.scenario, g.members.front()));
+  check_ode_step_inputs(w, in_ode, t0, t1 - t0);
   w.step(t1 - t0, m.scenario.sim.step.separation_dt_s);
   correct_ode_spin(m, d, w, t1 - t0);
   ++d.ode_steps;

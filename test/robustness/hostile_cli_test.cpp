@@ -278,7 +278,7 @@ TEST_CASE("dispersion bounds: a truncation that keeps almost no draw fails the d
     what = e.what();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK_MESSAGE(what.find("/dispersions/1 (target \"sat_a\", parameter mass_kg)") == 0, what);
+  CHECK_MESSAGE(what.find("/dispersions/1 (mass_kg of sat_a): truncate_sigma 1e-300: more than 10000 draws") == 0, what);
   CHECK(what.find("truncate_sigma 1e-300") != std::string::npos);
   CHECK(wall < 5.0);
   // at the smallest accepted truncation every draw succeeds, within it
@@ -288,4 +288,88 @@ TEST_CASE("dispersion bounds: a truncation that keeps almost no draw fails the d
     const double m0 = r.scenario->payloads[0].mass.mass_kg;
     CHECK(std::abs(d->payloads[0].mass.mass_kg - m0) <= 0.1 * 0.01 * m0 * (1 + 1e-12));
   }
+}
+
+TEST_CASE("numerics inside ODE: inputs that sent a NaN into ODE end with a message, never SIGABRT") {
+  const fs::path dir = fresh_dir("robustness/hostile/ode");
+  const std::string single =
+      sh_quote((fs::path(MAST_SOURCE_DIR) / "scenarios" / "single_separation.json").string());
+  // --t-end 1e-200: a step ODE cannot take (1 / h overflows); refused as a usage error
+  const Cli tiny = run_mast("run " + single + " --t-end 1e-200 --quiet --out " +
+                                sh_quote((dir / "tiny").string()), dir);
+  CHECK(tiny.status == 64);
+  CHECK(tiny.err.find("--t-end needs a number of seconds >= 1e-06 (got '1e-200')") != std::string::npos);
+  // the same end time in the file, and drag of cd 1e300 on 1e300 m^2: refused at check time
+  json j = json::parse(read_text(fs::path(MAST_SOURCE_DIR) / "scenarios" / "single_separation.json"));
+  j["simulation"]["t_end_s"] = 1e-200;
+  write_text(dir / "t_end.json", j.dump());
+  const Cli t_end = run_mast("run " + sh_quote((dir / "t_end.json").string()) + " --quiet --out " +
+                                 sh_quote((dir / "t_end").string()), dir);
+  CHECK(t_end.status == 2);
+  CHECK(t_end.err.find("/simulation/t_end_s: must be >= 1e-06 s (got 1e-200)") != std::string::npos);
+  j = json::parse(read_text(fs::path(MAST_SOURCE_DIR) / "scenarios" / "single_separation.json"));
+  j["simulation"]["environment"]["drag"] = true;
+  j["upper_stage"]["cd"] = 1e300;
+  j["upper_stage"]["drag_area_m2"] = 1e300;
+  write_text(dir / "drag.json", j.dump());
+  const Cli drag = run_mast("check " + sh_quote((dir / "drag.json").string()), dir);
+  CHECK(drag.status == 2);
+  CHECK(drag.err.find("/upper_stage/cd: must be in [0, 100] (got 1e+300)") != std::string::npos);
+  CHECK(drag.err.find("/upper_stage/drag_area_m2: must be in [0, 1000000] (got 1e+300)") != std::string::npos);
+}
+
+TEST_CASE("dispersion bounds: absurd sigmas give failed runs and the campaign goes on") {
+  // a mass sigma of 1e300 killed a worker with SIGABRT (its draws of ~4e299 kg bypassed the
+  // loader's 1e9 kg); a spring force sigma of 1e300 would send 1e300 N into ODE
+  const fs::path dir = fresh_dir("robustness/hostile/sigma");
+  write_text(dir / "mass.json", mast::test::small_campaign_scenario_json(
+                                    R"([{"target": "sat_a", "parameter": "mass_kg", "sigma": 1e300}])", 30.0));
+  write_text(dir / "force.json", mast::test::small_campaign_scenario_json(
+                                     R"([{"target": "sat_a", "parameter": "f_max_n", "sigma": 1e300}])", 30.0));
+  for (const char* name : {"mass", "force"}) {
+    INFO(name);
+    const Cli mc = run_mast("mc " + sh_quote((dir / (std::string(name) + ".json")).string()) +
+                                " --runs 4 --threads 2 --quiet --out " +
+                                sh_quote((dir / (std::string(name) + "_mc")).string()), dir);
+    REQUIRE_MESSAGE(mc.status == 0, mc.err);
+    const std::string runs = read_text(dir / (std::string(name) + "_mc") / "runs.csv");
+    int failed = 0, rows = 0;
+    std::istringstream in(runs);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      ++rows;
+      failed += line.find(",numerical_failure,") != std::string::npos;
+      if (std::string(name) == "mass")
+        CHECK(line.find("/dispersions/0 (mass_kg of sat_a): dispersion of sat_a.mass_kg: more than 10000 draws broke its rules") != std::string::npos);
+    }
+    CHECK(rows == 4);
+    CHECK(failed >= 3);
+    CHECK(runs.find("signal") == std::string::npos);
+  }
+}
+
+TEST_CASE("below ground: a body that reaches the Earth's surface ends the run, exit 3") {
+  // 50 km, drag on, 10 m^2 per 100 kg-class body: the bodies re-enter within a minute; they
+  // flew on through the Earth and the run said "completed"
+  const fs::path dir = fresh_dir("robustness/hostile/ground");
+  json j = json::parse(read_text(fs::path(MAST_SOURCE_DIR) / "scenarios" / "single_separation.json"));
+  j["upper_stage"]["initial"]["orbit"]["altitude_m"] = 50e3;
+  j["simulation"]["environment"]["drag"] = true;
+  j["simulation"]["t_end_s"] = 600;
+  j["upper_stage"]["drag_area_m2"] = 10;
+  j["payloads"][0]["drag_area_m2"] = 10;
+  j.erase("dispersions");
+  write_text(dir / "low.json", j.dump());
+  const Cli run = run_mast("run " + sh_quote((dir / "low.json").string()) + " --quiet --out " +
+                               sh_quote((dir / "out").string()), dir);
+  CHECK(run.status == 3);
+  CHECK_MESSAGE(run.err.find("is below the Earth's surface at t = ") != std::string::npos, run.err);
+  const json s = json::parse(read_text(dir / "out" / "summary.json"));
+  CHECK(s["status"] == "numerical_failure");
+  const std::string msg = s["message"];
+  CHECK((msg.find("upper_stage is below") == 0 || msg.find("sat is below") == 0 ||
+         msg.find(" is below the Earth's surface at t = ") != std::string::npos));
+  CHECK(s["simulated_time_s"].get<double>() < 600.0);
+  CHECK(fs::exists(dir / "out" / "trajectory.csv"));
 }
