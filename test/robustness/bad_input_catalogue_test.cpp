@@ -23,6 +23,12 @@
 
 #include "test_support.hpp"
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kRefusalWallLimitS = 120.0;
+#else
+constexpr double kRefusalWallLimitS = 20.0;
+#endif
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -488,8 +494,10 @@ TEST_CASE("bad-input catalogue: every case exits 2 with its JSON path and messag
                   "expected: " << expected << "\ngot:\n" << check.err);
     CHECK_FALSE(sanitizer_report(check.err));
     CHECK(check.out.find("ok") == std::string::npos);
-    // bounded work even for the largest inputs (10,000 payloads, 64 MiB of zeros)
-    CHECK_MESSAGE(wall < 20.0, "mast check took " << wall << " s");
+    // bounded work even for the largest inputs (10,000 payloads, 64 MiB of zeros): a refusal
+    // that took minutes would be a runaway, not a measurement (20 s; 120 s under the
+    // sanitizers, where case 75 took 26.6 s at load 10 in make test-asan)
+    CHECK_MESSAGE(wall < kRefusalWallLimitS, "mast check took " << wall << " s");
 
     // mast run refuses the same input with the same message, and writes no outputs
     const fs::path out = dir / ("run_out_" + c.name);
