@@ -222,6 +222,8 @@ std::string summary_json(const Simulation& sim, const RunInfo& info) {
   const Scenario& sc = sim.scenario();
   json j;
   j["scenario"] = sc.name;
+  // t = 0 as UTC (null: J2000), for mast export and other tools
+  j["epoch_utc"] = sc.epoch_utc.empty() ? json(nullptr) : json(sc.epoch_utc);
   j["status"] = run_status_name(info.status);
   if (!info.message.empty()) j["message"] = info.message;
   j["t_end_s"] = sc.sim.t_end_s;
@@ -351,6 +353,8 @@ std::string summary_json_before_start(const Scenario& sc, const RunInfo& info) {
   using json = nlohmann::ordered_json;
   json j;
   j["scenario"] = sc.name;
+  // t = 0 as UTC (null: J2000), for mast export and other tools
+  j["epoch_utc"] = sc.epoch_utc.empty() ? json(nullptr) : json(sc.epoch_utc);
   j["status"] = run_status_name(info.status);
   if (!info.message.empty()) j["message"] = info.message;
   j["t_end_s"] = sc.sim.t_end_s;

@@ -369,8 +369,10 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
     if (!detail::parse_utc_epoch(*epoch, jd))
       top.error("epoch_utc", "must be a UTC time like \"2026-06-21T12:00:00Z\" (got \"" + *epoch +
                                  "\"): YYYY-MM-DDTHH:MM:SS[.fff][Z] on a real calendar date");
-    else
+    else {
       sc->sim.atmosphere.epoch_julian_date = jd + kTtMinusUtc_s / 86400.0;
+      sc->epoch_utc = *epoch;
+    }
   }
   JsonObject us = top.object("upper_stage", true);
   if (us.valid()) read_upper_stage(us, sc->upper_stage, sc->sim.gravity.earth);

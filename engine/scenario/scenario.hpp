@@ -330,6 +330,9 @@ struct Scenario {
   int schema_version = 1;
   std::string name;
   std::string description;
+  /// /epoch_utc as written (empty: none, the epoch is J2000); sim.atmosphere.epoch_julian_date
+  /// holds it as a Julian date (TT).
+  std::string epoch_utc;
   SimulationSpec sim;
   UpperStageSpec upper_stage;
   std::vector<DispenserSpec> dispensers;

@@ -256,6 +256,19 @@ def main():
     for n, text in keep.items():
         if strip(open(os.path.join(run_dir, n)).read()) != strip(text):
             failures.append("mast export wrote a different %s than mast run --ccsds" % n)
+    # and without --scenario: the epoch from summary.json's epoch_utc
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        if json.load(f).get("epoch_utc") != "2026-06-21T12:00:00.25Z":
+            failures.append("summary.json does not hold the scenario's epoch_utc")
+    for n in keep:
+        os.remove(os.path.join(run_dir, n))
+    r = subprocess.run([a.mast, "export", run_dir, "--quiet"], capture_output=True, text=True)
+    if r.returncode != 0:
+        failures.append("mast export without --scenario failed: " + r.stderr)
+    for n, text in keep.items():
+        p = os.path.join(run_dir, n)
+        if not os.path.exists(p) or strip(open(p).read()) != strip(text):
+            failures.append("mast export without --scenario wrote a different %s" % n)
     # without /epoch_utc: J2000 (TT) in UTC by the loader's TT - UTC of 69.184 s
     del sc["epoch_utc"]
     path = os.path.join(a.out, "no_epoch.json")
@@ -268,6 +281,15 @@ def main():
         failures.append("run/export without an epoch failed: " + r.stderr + r2.stderr)
     else:
         check_run(run_dir, "2000-01-01T11:58:50.816", failures, "export, no epoch (J2000 TT)")
+    # summary.json says null: export without --scenario takes J2000 too
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        if "epoch_utc" not in json.load(f) or json.load(open(os.path.join(run_dir, "summary.json")))["epoch_utc"] is not None:
+            failures.append("summary.json of a run without /epoch_utc: epoch_utc is not null")
+    r3 = subprocess.run([a.mast, "export", run_dir, "--quiet"], capture_output=True, text=True)
+    if r3.returncode:
+        failures.append("export without an epoch and without --scenario failed: " + r3.stderr)
+    else:
+        check_run(run_dir, "2000-01-01T11:58:50.816", failures, "export from summary.json, no epoch (J2000 TT)")
     # a directory without trajectory.csv is refused with a message
     r = subprocess.run([a.mast, "export", a.out], capture_output=True, text=True)
     if r.returncode != 2 or "trajectory.csv" not in r.stderr:
