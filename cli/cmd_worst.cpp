@@ -17,6 +17,7 @@
 #include "mc/worst_case.hpp"
 #include "out_dir.hpp"
 #include "output/run_outputs.hpp"
+#include "scenario/input_digest.hpp"
 #include "scenario/load_scenario.hpp"
 
 namespace mast::cli {
@@ -199,7 +200,7 @@ int cmd_worst(const std::vector<std::string>& args) {
     opt.scratch_dir = out_dir;
     std::string from_note;
     if (!from.empty())
-      opt.start_points = campaign_starts(from, text_digest(r.text), space, *metric, opt.starts, from_note);
+      opt.start_points = campaign_starts(from, inputs_digest(r.text, r.referenced_files), space, *metric, opt.starts, from_note);
     if (!prepare_out_dir("worst", out_dir, {"worst_case.json", "worst_trace.csv", "worst_summary.json"}, force))
       return kInvalidInput;
     if (!quiet)
@@ -228,7 +229,7 @@ int cmd_worst(const std::vector<std::string>& args) {
     write_file_atomically((out / "worst_trace.csv").string(), trace);
     ojson s;
     s["scenario"] = fs::absolute(scenario).lexically_normal().string();
-    s["scenario_digest"] = text_digest(r.text);
+    s["scenario_digest"] = inputs_digest(r.text, r.referenced_files);
     s["metric"] = metric_requirement(metric->kind);
     s["target"] = metric->target.empty() ? "worst" : metric->target;
     s["evaluations"] = res.trace.size();

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "mc/campaign.hpp"
+#include "scenario/input_digest.hpp"
 #include "scenario/load_scenario.hpp"
 
 namespace mast::cli {
@@ -33,7 +34,7 @@ bool McMpi::load_on_every_rank(const std::string& path, std::shared_ptr<const Sc
       std::fprintf(stderr, "mast mc: rank %d on %s cannot load %s:\n", session_.rank(), host,
                    path.c_str());
       print_load_errors(path, r.errors);
-    } else if ((digest = text_digest(r.text)) != root_digest) {
+    } else if ((digest = inputs_digest(r.text, r.referenced_files)) != root_digest) {
       std::fprintf(stderr,
                    "mast mc: rank %d on %s reads another %s than rank 0 (digest %s, rank 0 %s): "
                    "every rank must read the same scenario file\n",

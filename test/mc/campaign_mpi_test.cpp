@@ -110,6 +110,19 @@ TEST_CASE("MPI campaign: the runs.csv of mast mc, resume after SIGKILL, SIGINT t
   CHECK(without_replay(json::parse(mast::test::read_text(root / "mpi" / "mc_summary.json"))) ==
         without_replay(ref_summary));
   CHECK(!fs::exists(root / "mpi" / "mast.lock"));  // released at the end
+  // a scenario that reads a second file (vega_ssms and its AOCS file): every rank's digest of
+  // its inputs covers both files, as rank 0's does (a rank that digested the scenario text alone
+  // refused every such campaign: found by hand in session 4)
+  {
+    const std::string vega = "mc " + mast::test::sh_quote(MAST_SOURCE_DIR "/scenarios/vega_ssms.json") +
+                             " --runs 3 --seed 2 --quiet";
+    REQUIRE(mast::test::mast_exit_status(vega + " --threads 2 --out " + dir("vega_ref")) == 0);
+    const std::string vlog = mast::test::sh_quote((root / "vega_mpi.log").string());
+    CHECK(run_shell(mpirun(vega + " --mpi --out " + dir("vega_mpi")) + " >" + vlog + " 2>&1") == 0);
+    CHECK_MESSAGE(mast::test::read_text(root / "vega_mpi" / "runs.csv") ==
+                      mast::test::read_text(root / "vega_ref" / "runs.csv"),
+                  mast::test::read_text(root / "vega_mpi.log"));
+  }
   // --threads has no meaning under --mpi
   CHECK(mast::test::mast_exit_status(common + " --mpi --threads 2 --out " + dir("bad")) == 64);
 
