@@ -41,6 +41,13 @@ std::string ccsds_time_string(std::int64_t utc_us);
 /// The current UTC time as ccsds_time_string writes it (seconds only).
 std::string ccsds_now_utc();
 
+/// The CREATION_DATE and ORIGINATOR lines both messages have after their version and COMMENT
+/// lines.
+std::string ccsds_creation_lines(const CcsdsHeader& h);
+/// A segment's metadata from "\nMETA_START" through STOP_TIME: object, centre, the frame
+/// lines given (each ending in a newline), UTC, and the first and last kept sample's epochs.
+std::string ccsds_segment_meta(const CcsdsHeader& h, const CcsdsTrack& b,
+                               const std::vector<std::size_t>& keep, const char* frame_lines);
 /// The samples a message keeps out of t (ascending): the last of each run of equal times (the
 /// end of a run may repeat an output time), so that epochs strictly increase.
 std::vector<std::size_t> ccsds_distinct_samples(const std::vector<double>& t_s);

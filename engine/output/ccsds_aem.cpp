@@ -12,25 +12,13 @@ std::string ccsds_aem(const CcsdsHeader& h, const std::vector<CcsdsTrack>& bodie
   if (!h.comment.empty()) s += "COMMENT " + h.comment + "\n";
   s += "COMMENT Q1 Q2 Q3 QC rotate EME2000 (MAST ECI) into the body axes: body coordinates\n";
   s += "COMMENT of an EME2000 vector v are q* v q with q = QC + Q1 i + Q2 j + Q3 k\n";
-  s += "CREATION_DATE = " + (h.creation_date_utc.empty() ? ccsds_now_utc() : h.creation_date_utc) +
-       "\n";
-  s += "ORIGINATOR = " + h.originator + "\n";
+  s += ccsds_creation_lines(h);
   char line[160];
   for (const CcsdsTrack& b : bodies) {
     // the last of equal times, as in the OEM
     const std::vector<std::size_t> keep = ccsds_distinct_samples(b.t_s);
     if (keep.empty()) continue;
-    s += "\nMETA_START\n";
-    s += "OBJECT_NAME = " + b.name + "\n";
-    s += "OBJECT_ID = " + b.name + "\n";
-    s += "CENTER_NAME = EARTH\n";
-    s += "REF_FRAME_A = EME2000\n";
-    s += "REF_FRAME_B = SC_BODY_1\n";
-    s += "TIME_SYSTEM = UTC\n";
-    s += "START_TIME = " +
-         ccsds_time_string(ccsds_utc_us(h.epoch_julian_date_tt, b.t_s[keep.front()])) + "\n";
-    s += "STOP_TIME = " +
-         ccsds_time_string(ccsds_utc_us(h.epoch_julian_date_tt, b.t_s[keep.back()])) + "\n";
+    s += ccsds_segment_meta(h, b, keep, "REF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\n");
     s += "ATTITUDE_TYPE = QUATERNION\n";
     s += "META_STOP\n\nDATA_START\n";
     for (std::size_t k : keep) {

@@ -13,28 +13,31 @@ std::vector<std::size_t> ccsds_distinct_samples(const std::vector<double>& t) {
   return out;
 }
 
+std::string ccsds_creation_lines(const CcsdsHeader& h) {
+  return "CREATION_DATE = " + (h.creation_date_utc.empty() ? ccsds_now_utc() : h.creation_date_utc) +
+         "\nORIGINATOR = " + h.originator + "\n";
+}
+
+std::string ccsds_segment_meta(const CcsdsHeader& h, const CcsdsTrack& b,
+                               const std::vector<std::size_t>& keep, const char* frame_lines) {
+  return "\nMETA_START\nOBJECT_NAME = " + b.name + "\nOBJECT_ID = " + b.name +
+         "\nCENTER_NAME = EARTH\n" + frame_lines + "TIME_SYSTEM = UTC\nSTART_TIME = " +
+         ccsds_time_string(ccsds_utc_us(h.epoch_julian_date_tt, b.t_s[keep.front()])) +
+         "\nSTOP_TIME = " +
+         ccsds_time_string(ccsds_utc_us(h.epoch_julian_date_tt, b.t_s[keep.back()])) + "\n";
+}
+
 std::string ccsds_oem(const CcsdsHeader& h, const std::vector<CcsdsTrack>& bodies) {
   std::string s = "CCSDS_OEM_VERS = 3.0\n";
   if (!h.comment.empty()) s += "COMMENT " + h.comment + "\n";
   s += "COMMENT MAST's ECI frame (inertial, z along the Earth's axis, no precession or nutation)\n";
   s += "COMMENT is written as EME2000; each body's centre of mass, km and km/s\n";
-  s += "CREATION_DATE = " + (h.creation_date_utc.empty() ? ccsds_now_utc() : h.creation_date_utc) +
-       "\n";
-  s += "ORIGINATOR = " + h.originator + "\n";
+  s += ccsds_creation_lines(h);
   char line[256];
   for (const CcsdsTrack& b : bodies) {
     const std::vector<std::size_t> keep = ccsds_distinct_samples(b.t_s);
     if (keep.empty()) continue;
-    s += "\nMETA_START\n";
-    s += "OBJECT_NAME = " + b.name + "\n";
-    s += "OBJECT_ID = " + b.name + "\n";
-    s += "CENTER_NAME = EARTH\n";
-    s += "REF_FRAME = EME2000\n";
-    s += "TIME_SYSTEM = UTC\n";
-    s += "START_TIME = " +
-         ccsds_time_string(ccsds_utc_us(h.epoch_julian_date_tt, b.t_s[keep.front()])) + "\n";
-    s += "STOP_TIME = " +
-         ccsds_time_string(ccsds_utc_us(h.epoch_julian_date_tt, b.t_s[keep.back()])) + "\n";
+    s += ccsds_segment_meta(h, b, keep, "REF_FRAME = EME2000\n");
     s += "META_STOP\n\n";
     for (std::size_t k : keep) {
       const Vec3 p = b.pos_eci_m[k] * 1e-3, v = b.vel_eci_mps[k] * 1e-3;
