@@ -1,13 +1,14 @@
 // mast run SCENARIO [--out DIR]
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <exception>
 #include <memory>
 #include <new>
 #include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include "core/errors.hpp"
@@ -43,8 +44,9 @@ constexpr const char* kHelp =
     "written atomically. A DIR that holds outputs of a previous run is refused (exit 2).\n"
     "\n"
     "  --force               replace the outputs of a previous run in DIR\n"
-    "  --t-end S             end at S seconds instead of the scenario's end time (the\n"
-    "                        scenario's rules hold for it: at most 1e7 s, samples, steps)\n"
+    "  --t-end S             end at S seconds instead of the scenario's end time, earlier\n"
+    "                        or later (the scenario's rules hold for it: at most 1e7 s,\n"
+    "                        samples, steps); a note says which\n"
     "  --fail-on-collision   exit 1 when any pair collided (geometry or collision spheres)\n"
     "  --fail-on-requirement exit 4 when a requirement of /requirements failed (summary.json)\n"
     "  --brute-force         the benchmark baseline: a fixed 1 ms step throughout, every\n"
@@ -164,6 +166,11 @@ int cmd_run(const std::vector<std::string>& args) {
       print_load_errors(ra->scenario + " with --t-end " + given, bad);
       return kInvalidInput;
     }
+    // said, never silent
+    const double t_scenario = r.scenario->sim.t_end_s;
+    if (!ra->quiet && *ra->t_end_s != t_scenario)
+      std::printf("note: --t-end %g s %s the run (the scenario ends at %g s)\n", *ra->t_end_s,
+                  *ra->t_end_s > t_scenario ? "lengthens" : "shortens", t_scenario);
     r.scenario = sc;
   }
   if (!prepare_out_dir("run", ra->out_dir, run_output_names(), ra->force)) return kInvalidInput;

@@ -1,5 +1,7 @@
 // Readers of the collision-detection and clearance-requirement sections (paper §3.6).
 
+#include <cmath>
+
 #include "scenario/read_sections.hpp"
 
 namespace mast::detail {
@@ -17,6 +19,16 @@ void read_collision(JsonObject& top, Scenario& sc) {
   if (o.check_non_negative("sphere_grace_period_s", grace) && grace) c.sphere_grace_period_s = *grace;
   const auto growth = o.number("sphere_growth_mps", false);
   if (o.check_non_negative("sphere_growth_mps", growth) && growth) c.sphere_growth_mps = *growth;
+  // the growth stops at this age; by default after one period of the initial orbit
+  const auto cap = o.number("sphere_growth_cap_s", false);
+  if (o.check_positive("sphere_growth_cap_s", cap) && cap) {
+    c.sphere_growth_cap_s = *cap;
+  } else if (!o.has("sphere_growth_cap_s")) {
+    const double mu = sc.sim.gravity.earth.mu_m3ps2;
+    const double a = state_to_elements(sc.upper_stage.initial_eci, mu).semi_major_axis_m;
+    const double period = a > 0.0 ? orbital_period_s(a, mu) : 0.0;
+    if (std::isfinite(period) && period > 0.0) c.sphere_growth_cap_s = period;
+  }
   positive("flyby_distance_m", c.flyby_distance_m);
   const auto refine = o.number("refine_dt_s", false);
   if (o.check_range("refine_dt_s", refine, 1e-5, 1.0) && refine) c.refine_dt_s = *refine;

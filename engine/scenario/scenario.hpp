@@ -3,6 +3,7 @@
 // load_scenario.hpp), then only read; all time-varying state lives in a Simulation.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -301,6 +302,11 @@ struct CollisionSpec {
   double sphere_grace_period_s = 25.0;
   /// Growth rate of the growing collision spheres' radii, per body since its separation, m/s.
   double sphere_growth_mps = 0.001;
+  /// Age at which a body's growing sphere stops growing (its radius then stays r +
+  /// sphere_growth_mps * cap), s. The loader's default is one period of the upper stage's
+  /// initial orbit, so the first orbit is unchanged and a multi-day run does not flag every
+  /// re-approach; infinity (this struct's default) never stops growing.
+  double sphere_growth_cap_s = std::numeric_limits<double>::infinity();
   /// A range-rate sign change (approach then recession) below this CoG distance is a close
   /// fly-by, refined by re-simulating the step, m.
   double flyby_distance_m = 10.0;

@@ -1,10 +1,26 @@
 #include "sim/clearance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/distance.hpp"
 
 namespace mast {
+
+namespace {
+
+// a local minimum of the surface distance below the report distance: kept (not yet written
+// to summary.json, which the shipped outputs' comparison against the engine restructuring
+// must not see change)
+void track_reapproach(PairState& p, double t, double rel_speed_mps, double limit_m) {
+  Reapproach r;
+  if (!p.reapproach_tracker.add(t, p.surface_distance_m, p.surface_exact, rel_speed_mps, limit_m,
+                                &r))
+    return;
+  if (p.reapproaches.size() < kMaxReapproaches) p.reapproaches.push_back(r);
+}
+
+}  // namespace
 
 const char* collision_flag_name(CollisionFlag f) {
   switch (f) {
@@ -95,6 +111,7 @@ std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinema
     }
     p.surface_distance_m = d;
     if (d < p.min_surface_m) p.min_surface_m = d, p.t_min_surface_s = t;
+    track_reapproach(p, t, dv.norm(), spec_.report_distance_m);
 
     auto raise = [&](CollisionFlag f) {
       if (p.flags & f) return false;
@@ -113,7 +130,9 @@ std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinema
       if (dc < ga.radius_m + gb.radius_m) raise(kFlagConstantSpheres);
       const double age_a = t - (p.a == 0 || !ka.free ? p.t_active_s : ka.t_free_s);
       const double age_b = t - (!kb.free ? p.t_active_s : kb.t_free_s);
-      const double grown = ga.radius_m + gb.radius_m + spec_.sphere_growth_mps * (age_a + age_b);
+      const double cap = spec_.sphere_growth_cap_s;
+      const double grown = ga.radius_m + gb.radius_m +
+                           spec_.sphere_growth_mps * (std::min(age_a, cap) + std::min(age_b, cap));
       if (dc < grown) raise(kFlagGrowingSpheres);
     }
     // close fly-by: approach then recession below the fly-by distance, nothing else flagged
@@ -126,8 +145,8 @@ std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinema
       if (refined < p.min_surface_m) p.min_surface_m = refined, p.t_min_surface_s = t_min;
     }
     // conservative advancement: no contact sooner than (distance - threshold) / closing bound
-    const double closing = dv.norm() + ka.rate_eci_radps.norm() * ga.radius_m +
-                           kb.rate_eci_radps.norm() * gb.radius_m;
+    const double closing =
+        dv.norm() + ka.rate_eci_radps.norm() * ga.radius_m + kb.rate_eci_radps.norm() * gb.radius_m;
     if (d > spec_.threshold_m && closing > 0.0)
       safe_step_s_ = std::min(safe_step_s_, (d - spec_.threshold_m) / closing);
   }

@@ -10,6 +10,7 @@
 
 #include "geometry/shape.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/reapproach.hpp"
 
 namespace mast {
 
@@ -83,7 +84,15 @@ struct PairState {
   Vec3 contact_point_m = Vec3::Zero();
   Vec3 contact_point_eci_m = Vec3::Zero();
   Vec3 contact_rel_vel_mps = Vec3::Zero();
+  /// Every local minimum of the surface distance below collision/report_distance_m, in time
+  /// order (sim/reapproach.hpp); at most kMaxReapproaches are kept.
+  std::vector<Reapproach> reapproaches;
+  ReapproachTracker reapproach_tracker;
 };
+
+/// Re-approaches kept per pair (a pair oscillating within the report distance for days has
+/// about two per orbit).
+constexpr size_t kMaxReapproaches = 2000;
 
 /// Re-simulates the last step for bodies a and b with a fine step; returns the minimum surface
 /// distance and sets its time.

@@ -105,8 +105,7 @@ TEST_CASE("continue after a collision, for analysis") {
 TEST_CASE("the broad phase never skips a pair the all-pairs check flags (randomised)") {
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const std::vector<Shape> kinds = {box(Vec3(0.6, 0.3, 0.9)), sphere(0.25),
-                                    [] {
+  const std::vector<Shape> kinds = {box(Vec3(0.6, 0.3, 0.9)), sphere(0.25), [] {
                                       Shape c;
                                       c.kind = ShapeKind::kCylinder;
                                       c.radius_m = 0.2;
@@ -184,7 +183,8 @@ TEST_CASE("collision case: spheres first, then geometric contact; stops at conta
 }
 
 TEST_CASE("vega_ssms: no collision; every monitored pair has its minimum clearance") {
-  const LoadResult r = load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/vega_ssms.json");
+  const LoadResult r =
+      load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/vega_ssms.json");
   REQUIRE(r.ok());
   Simulation sim(r.scenario);
   sim.run_to_end();
@@ -203,4 +203,61 @@ TEST_CASE("vega_ssms: no collision; every monitored pair has its minimum clearan
   CHECK(active == 20 * 21 / 2);  // every payload is free by the end: all pairs monitored
   // the tightest is a CubeSat leaving its slot past the dispenser wall (15 mm design gap)
   CHECK(worst > 0.005);
+}
+
+TEST_CASE("re-approach: a fly-by's minimum is located between the coast samples to < 1 mm") {
+  // as the near miss above, the track 3.0 m from the sphere's centre: surface distance
+  // sqrt(9 + (v (t - t0))^2) - 0.7, minimum 2.30 m at t0 = 20.37 s, one local minimum below the
+  // report distance; its orbit is the first
+  const OrbitalElements el = test::table4_elements();
+  const double n = std::sqrt(EarthConstants{}.mu_m3ps2 / std::pow(el.semi_major_axis_m, 3));
+  const Vec3 r0(-10.185, 0.0, -3.0);
+  const Vec3 w_lvlh(0.0, -n, 0.0);
+  auto sc = flyby_scenario(r0, Vec3(0.5, 0.0, 0.0) - w_lvlh.cross(r0), 60.0);
+  sc->upper_stage.shapes = {sphere(0.5)};
+  Simulation sim(sc);
+  sim.run_to_end();
+  const PairState& p = pair(sim, 0, 1);
+  REQUIRE(p.reapproaches.size() == 1);
+  const Reapproach& r = p.reapproaches[0];
+  MESSAGE("re-approach " << r.distance_m << " m at " << r.t_s << " s, " << r.rel_speed_mps
+                         << " m/s");
+  CHECK(r.exact);
+  CHECK(std::abs(r.distance_m - 2.30) < 1e-3);
+  CHECK(std::abs(r.t_s - 20.37) < 0.01);
+  CHECK(r.rel_speed_mps == doctest::Approx(0.5).epsilon(1e-3));
+}
+
+TEST_CASE("growing spheres: the growth stops at sphere_growth_cap_s") {
+  // a ball 2 m from the stage's centre recedes at 0.5 mm/s: the spheres (0.5 + 0.2 m) grow by
+  // 1 mm/s each, so the uncapped ones reach it at 1.3 / 1.5e-3 = 867 s; capped at 300 s they
+  // stop at 0.7 + 0.6 m and never do
+  const OrbitalElements el = test::table4_elements();
+  const double n = std::sqrt(EarthConstants{}.mu_m3ps2 / std::pow(el.semi_major_axis_m, 3));
+  const Vec3 r0(0.0, 0.0, -2.0);
+  const Vec3 w_lvlh(0.0, -n, 0.0);
+  auto sc = flyby_scenario(r0, Vec3(0.0, 0.0, -0.0005) - w_lvlh.cross(r0), 1500.0);
+  sc->upper_stage.shapes = {sphere(0.5)};
+  sc->collision.sphere_grace_period_s = 0.0;
+  Simulation free_growth(sc);
+  free_growth.run_to_end();
+  const PairState& a = pair(free_growth, 0, 1);
+  REQUIRE((a.flags & kFlagGrowingSpheres));
+  CHECK(std::abs(a.t_flag_s[2] - 1.3 / 1.5e-3) < 2.0);
+  auto capped = std::make_shared<Scenario>(*sc);
+  capped->collision.sphere_growth_cap_s = 300.0;
+  Simulation cap(capped);
+  cap.run_to_end();
+  CHECK(!(pair(cap, 0, 1).flags & kFlagGrowingSpheres));
+}
+
+TEST_CASE("growing spheres: the loader's cap is one period of the initial orbit") {
+  const LoadResult r =
+      load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/vega_ssms.json");
+  REQUIRE(r.ok());
+  const Scenario& sc = *r.scenario;
+  const double mu = sc.sim.gravity.earth.mu_m3ps2;
+  const double a = state_to_elements(sc.upper_stage.initial_eci, mu).semi_major_axis_m;
+  CHECK(sc.collision.sphere_growth_cap_s == doctest::Approx(orbital_period_s(a, mu)));
+  CHECK(sc.collision.sphere_growth_cap_s > 6000.0);  // 800 km: 100.9 min
 }
