@@ -1,6 +1,7 @@
 #include "output/run_outputs.hpp"
 
 #include "output/geometry_json.hpp"
+#include "output/reapproach_json.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -296,6 +297,7 @@ std::string summary_json(const Simulation& sim, const RunInfo& info) {
               {"t_min_cog_distance_s", p.t_min_cog_s},
               {"flags", flags},
               {"first_flag_time_s", first}};
+    e["reapproaches"] = reapproaches_json(sim, p);
     if (p.flags & kFlagFlyby) {
       e["flyby_refined_min_distance_m"] = p.flyby_min_m;
       e["flyby_refined_time_s"] = p.t_flyby_s;

@@ -15,6 +15,7 @@
 
 #include "core/frames.hpp"
 #include "report/csv_reader.hpp"
+#include "report/reapproach_table.hpp"
 #include "report/hull.hpp"
 #include "report/io.hpp"
 #include "report/page_numbers.hpp"
@@ -461,6 +462,7 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
   page["closest"] = {{"payloads", closest[0] ? *closest[0]->entry : json(nullptr)},
                      {"stage", closest[1] ? *closest[1]->entry : json(nullptr)}};
   page["pairs_monitored"] = pairs_summary.size();
+  page["reapproaches"] = reapproach_rows(summary);
 
   // the upper stage's rates and torque (kept around every event), the joint loads
   const std::string more_series = stage_series_json(tr, key_times[0]) + "," +

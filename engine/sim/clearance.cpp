@@ -9,15 +9,15 @@ namespace mast {
 
 namespace {
 
-// a local minimum of the surface distance below the report distance: kept (not yet written
-// to summary.json, which the shipped outputs' comparison against the engine restructuring
-// must not see change)
+// a local minimum of the surface distance below the report distance: kept, and the pair's
+// minimum refined by it
 void track_reapproach(PairState& p, double t, double rel_speed_mps, double limit_m) {
   Reapproach r;
   if (!p.reapproach_tracker.add(t, p.surface_distance_m, p.surface_exact, rel_speed_mps, limit_m,
                                 &r))
     return;
   if (p.reapproaches.size() < kMaxReapproaches) p.reapproaches.push_back(r);
+  if (r.distance_m < p.min_surface_m) p.min_surface_m = r.distance_m, p.t_min_surface_s = r.t_s;
 }
 
 }  // namespace

@@ -221,7 +221,11 @@ vega = {
         "make_vega_ssms.py. The AOCS timeline (paper Fig. 16) is in vega_ssms_aocs.json."),
     "simulation": {"t_end_s": 6000, "output_dt_s": 10,
                    "step": {"coast_dt_s": 1.0, "separation_dt_s": 0.001, "pre_separation_window_s": 1.0},
-                   "environment": {"gravity_model": "j3", "drag": False}},
+                   # drag on, with NRLMSISE-00 (the paper's atmosphere is its predecessor MSIS-86)
+                   # at moderate activity (F10.7 = 150 sfu, Ap = 4), epoch J2000 (no epoch_utc)
+                   "environment": {"gravity_model": "j3", "drag": True,
+                                   "atmosphere": {"model": "nrlmsise00", "f107_sfu": 150,
+                                                  "f107_avg_sfu": 150, "ap_daily": 4}}},
     "upper_stage": core,
     "dispensers": dispensers,
     "payloads": payloads,
@@ -251,6 +255,22 @@ with open(os.path.join(OUT, "vega_ssms.json"), "w") as f:
     json.dump(vega, f, indent=2)
     f.write("\n")
 
+# --- three days after the separations: the re-approaches of the medium term ----------------
+days3 = copy.deepcopy(vega)
+days3["name"] = "vega_ssms_3days"
+days3["description"] = (
+    "vega_ssms run for three days (259,200 s, about 43 orbits) to see the medium-term "
+    "re-approaches of the payloads, orbit after orbit (summary.json: pairs[].reapproaches), with "
+    "drag (NRLMSISE-00, moderate activity) separating them by their ballistic coefficients. "
+    "Trajectory sampled every 60 s. All masses, inertias, geometry and spring data are "
+    "HYPOTHETICAL; see vega_ssms.")
+days3["simulation"]["t_end_s"] = 259200
+days3["simulation"]["output_dt_s"] = 60
+days3["aocs"] = {"file": "vega_ssms_aocs.json"}
+with open(os.path.join(OUT, "vega_ssms_3days.json"), "w") as f:
+    json.dump(days3, f, indent=2)
+    f.write("\n")
+
 # --- collision case (paper section 5.3): the mini-satellite and micro_0 collide ------------
 col = copy.deepcopy(vega)
 col["name"] = "collision_case"
@@ -276,4 +296,4 @@ plate["t_sep_s"] = [3550, 3600, 3650]
 with open(os.path.join(OUT, "collision_case.json"), "w") as f:
     json.dump(col, f, indent=2)
     f.write("\n")
-print("wrote vega_ssms.json, vega_ssms_aocs.json and collision_case.json")
+print("wrote vega_ssms.json, vega_ssms_aocs.json, vega_ssms_3days.json and collision_case.json")

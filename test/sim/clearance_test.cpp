@@ -226,6 +226,8 @@ TEST_CASE("re-approach: a fly-by's minimum is located between the coast samples 
   CHECK(std::abs(r.distance_m - 2.30) < 1e-3);
   CHECK(std::abs(r.t_s - 20.37) < 0.01);
   CHECK(r.rel_speed_mps == doctest::Approx(0.5).epsilon(1e-3));
+  // the pair's minimum is the located one, not the nearest sample's
+  CHECK(p.min_surface_m == r.distance_m);
 }
 
 TEST_CASE("growing spheres: the growth stops at sphere_growth_cap_s") {

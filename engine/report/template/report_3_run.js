@@ -58,6 +58,7 @@
         if (ft[k] !== undefined) mark(ft[k], 'sph', fmtT(ft[k]) + ' s  ' + k.replace('_', ' ') + ' flag ' + p.body_a + ' / ' + p.body_b);
       });
     });
+    reapproachMarks(mark);
     R.jumpTimes.sort(function (a, b) { return a - b; });
     R.slowTimes = [];
     D.events.forEach(function (e) {
@@ -401,6 +402,7 @@
           play(false); setTime(p.t_min_surface_distance_s);
         });
       });
+    reapproachTable();
     // events
     var drawEvents = function () {
       var all = $('events-all').checked;
