@@ -130,10 +130,15 @@ std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinema
       if (dc < ga.radius_m + gb.radius_m) raise(kFlagConstantSpheres);
       const double age_a = t - (p.a == 0 || !ka.free ? p.t_active_s : ka.t_free_s);
       const double age_b = t - (!kb.free ? p.t_active_s : kb.t_free_s);
+      // the growing spheres bound the short term (the paper's first orbit): each grows until
+      // its body is sphere_growth_cap_s old, and the pair is checked while one of the two is
+      // younger than that; past it the re-approaches' exact distances judge the pair
       const double cap = spec_.sphere_growth_cap_s;
-      const double grown = ga.radius_m + gb.radius_m +
-                           spec_.sphere_growth_mps * (std::min(age_a, cap) + std::min(age_b, cap));
-      if (dc < grown) raise(kFlagGrowingSpheres);
+      if (std::min(age_a, age_b) < cap) {
+        const double grown = ga.radius_m + gb.radius_m +
+                             spec_.sphere_growth_mps * (std::min(age_a, cap) + std::min(age_b, cap));
+        if (dc < grown) raise(kFlagGrowingSpheres);
+      }
     }
     // close fly-by: approach then recession below the fly-by distance, nothing else flagged
     if (rdot_prev < 0.0 && rdot >= 0.0 && dc < spec_.flyby_distance_m &&

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "geometry/distance.hpp"
@@ -262,4 +263,39 @@ TEST_CASE("growing spheres: the loader's cap is one period of the initial orbit"
   const double a = state_to_elements(sc.upper_stage.initial_eci, mu).semi_major_axis_m;
   CHECK(sc.collision.sphere_growth_cap_s == doctest::Approx(orbital_period_s(a, mu)));
   CHECK(sc.collision.sphere_growth_cap_s > 6000.0);  // 800 km: 100.9 min
+}
+
+TEST_CASE("growing spheres: a pair whose bodies are both older than the cap is not checked") {
+  // point-mass gravity: a ball 1.5 m along-track of the stage with a radial velocity of
+  // 1 cm/s flies a closed relative ellipse (Clohessy-Wiltshire: 9 m radial, 19 m along-track)
+  // and a slight along-track velocity drifts it inwards, so it comes back after one orbit
+  // closer than it started. Capped at 300 s the spheres (0.5 + 0.2 m) reach 0.7 + 0.6 m: the
+  // pair comes back within that, when both bodies are far older than the cap; unchecked then.
+  // Uncapped, they are 12 m larger by then and flag.
+  const OrbitalElements el = test::table4_elements();
+  const double mu = EarthConstants{}.mu_m3ps2;
+  const double n = std::sqrt(mu / std::pow(el.semi_major_axis_m, 3));
+  const double period = 2.0 * M_PI / n;
+  // along-track drift of -3 v t per orbit (CW): 0.4 m inwards
+  const double kDriftMps = 0.4 / (3.0 * period);
+  const Vec3 r0(1.5, 0.0, 0.0);
+  const Vec3 w_lvlh(0.0, -n, 0.0);
+  auto sc = flyby_scenario(r0, Vec3(kDriftMps, 0.0, 0.01) - w_lvlh.cross(r0), period + 60.0);
+  sc->sim.gravity.model = GravityModel::kPointMass;
+  sc->upper_stage.shapes = {sphere(0.5)};
+  sc->collision.sphere_growth_cap_s = 300.0;
+  Simulation capped(sc);
+  capped.run_to_end();
+  const PairState& a = pair(capped, 0, 1);
+  MESSAGE("min CoG distance " << a.min_cog_m << " m at " << a.t_min_cog_s << " s (period "
+                              << period << " s)");
+  REQUIRE(a.t_min_cog_s > 300.0);
+  REQUIRE(a.min_cog_m < 0.7 + 2 * 0.001 * 300.0);  // the capped spheres would intersect
+  CHECK(a.min_cog_m > 0.7);                          // the constant ones do not
+  CHECK(a.flags == 0);
+  auto uncapped = std::make_shared<Scenario>(*sc);
+  uncapped->collision.sphere_growth_cap_s = std::numeric_limits<double>::infinity();
+  Simulation grown(uncapped);
+  grown.run_to_end();
+  CHECK((pair(grown, 0, 1).flags & kFlagGrowingSpheres));
 }
