@@ -75,6 +75,6 @@ TEST_CASE("cmd_run: a later end beyond the loader's limits is refused with the r
       run_mast("run " + s + " --out " + sh_quote((dir / "o").string()) + " --t-end 2e7", dir);
   CHECK(r.status == 2);
   CHECK_MESSAGE(r.err.find("with --t-end 20000000") != std::string::npos, r.err);
-  CHECK(r.err.find("/simulation/t_end_s: must be <= 1e+07 s") != std::string::npos);
+  CHECK(r.err.find("/simulation/t_end_s: must be <= 10000000 s (got 20000000)") != std::string::npos);
   CHECK(!fs::exists(dir / "o" / "summary.json"));
 }

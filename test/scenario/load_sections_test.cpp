@@ -144,7 +144,7 @@ TEST_CASE("load_sections: /collision rules") {
        "/collision/threshold_mm",
        "unknown key (known keys here: continue_after_collision, flyby_distance_m, min_step_s, "
        "near_distance_m, refine_dt_s, report_distance_m, sphere_grace_period_s, "
-       "sphere_growth_mps, threshold_m)"},
+       "sphere_growth_cap_s, sphere_growth_mps, threshold_m)"},
       // every broken key is reported, not only the first
       {"two broken keys",
        [](json& j) {

@@ -227,8 +227,10 @@ TEST_CASE("re-approach: a fly-by's minimum is located between the coast samples 
   CHECK(std::abs(r.distance_m - 2.30) < 1e-3);
   CHECK(std::abs(r.t_s - 20.37) < 0.01);
   CHECK(r.rel_speed_mps == doctest::Approx(0.5).epsilon(1e-3));
-  // the pair's minimum is the located one, not the nearest sample's
-  CHECK(p.min_surface_m == r.distance_m);
+  // the pair's minimum is the better of the located one and the fly-by refinement's (1 ms
+  // re-simulation), never a coarser sample: 3.0 - 0.7 m
+  CHECK(p.min_surface_m <= r.distance_m);
+  CHECK(std::abs(p.min_surface_m - 2.30) < 1e-4);
 }
 
 TEST_CASE("growing spheres: the growth stops at sphere_growth_cap_s") {
@@ -292,7 +294,8 @@ TEST_CASE("growing spheres: a pair whose bodies are both older than the cap is n
   REQUIRE(a.t_min_cog_s > 300.0);
   REQUIRE(a.min_cog_m < 0.7 + 2 * 0.001 * 300.0);  // the capped spheres would intersect
   CHECK(a.min_cog_m > 0.7);                          // the constant ones do not
-  CHECK(a.flags == 0);
+  // (a close fly-by it is: approach and recession within 10 m; never a sphere flag)
+  CHECK((a.flags & (kFlagGrowingSpheres | kFlagConstantSpheres | kFlagGeometry)) == 0);
   auto uncapped = std::make_shared<Scenario>(*sc);
   uncapped->collision.sphere_growth_cap_s = std::numeric_limits<double>::infinity();
   Simulation grown(uncapped);
