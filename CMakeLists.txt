@@ -36,7 +36,8 @@ set(MAST_MODEL_SOURCES ${CMAKE_SOURCE_DIR}/engine/scenario/assembly.cpp
     ${CMAKE_SOURCE_DIR}/engine/scenario/diagnostics.cpp
     ${CMAKE_SOURCE_DIR}/engine/scenario/validate.cpp
     ${CMAKE_SOURCE_DIR}/engine/scenario/check_actuation.cpp
-    ${CMAKE_SOURCE_DIR}/engine/scenario/check_work.cpp)
+    ${CMAKE_SOURCE_DIR}/engine/scenario/check_work.cpp
+    ${CMAKE_SOURCE_DIR}/engine/scenario/dispersion_names.cpp)
 file(GLOB MAST_CORE_SOURCES CONFIGURE_DEPENDS engine/core/*.cpp engine/environment/*.cpp
      engine/dynamics/*.cpp engine/geometry/*.cpp engine/sim/*.cpp)
 list(APPEND MAST_CORE_SOURCES ${MAST_MODEL_SOURCES})

@@ -23,49 +23,10 @@ double truncated_normal(DrawEngine& rng, double k) {
                         std::to_string(kMaxRejections) + " draws in a row fell beyond it");
 }
 
-struct ParameterInfo {
-  DispersedParameter p;
-  const char* name;
-};
-constexpr ParameterInfo kParameters[] = {
-    {DispersedParameter::kMassKg, "mass_kg"},   {DispersedParameter::kMoiKgm2, "moi_kgm2"},
-    {DispersedParameter::kPoiKgm2, "poi_kgm2"}, {DispersedParameter::kCogBodyM, "cog_body_m"},
-    {DispersedParameter::kTSepS, "t_sep_s"},    {DispersedParameter::kTActS, "t_act_s"},
-    {DispersedParameter::kStrokeM, "stroke_m"}, {DispersedParameter::kFkN, "f_k_n"},
-    {DispersedParameter::kFMaxN, "f_max_n"},
-    {DispersedParameter::kAttitudeDeg, "attitude_deg"},
-    {DispersedParameter::kRateBodyDps, "rate_body_dps"},
-    {DispersedParameter::kAocsNaturalFrequencyRadps, "aocs_natural_frequency_radps"},
-    {DispersedParameter::kAocsDampingRatio, "aocs_damping_ratio"},
-    {DispersedParameter::kAocsRateTimeConstantS, "aocs_rate_time_constant_s"},
-    {DispersedParameter::kAocsTorqueLimitNm, "aocs_torque_limit_nm"},
-};
-
-constexpr const char* kMoiAxes[] = {"xx", "yy", "zz"};
-constexpr const char* kPoiAxes[] = {"xy", "xz", "yz"};
-constexpr const char* kCogAxes[] = {"x", "y", "z"};
-
 BodySpec& body_spec(Scenario& sc, int body) {
   return body == 0 ? static_cast<BodySpec&>(sc.upper_stage)
                    : static_cast<BodySpec&>(sc.payloads[static_cast<size_t>(body - 1)]);
 }
-const BodySpec& body_spec(const Scenario& sc, int body) {
-  return body == 0 ? static_cast<const BodySpec&>(sc.upper_stage)
-                   : static_cast<const BodySpec&>(sc.payloads[static_cast<size_t>(body - 1)]);
-}
-
-// the payload of a body with a separation system, or nullptr
-const PayloadSpec* separating_payload(const Scenario& sc, int body) {
-  if (body == 0) return nullptr;
-  const PayloadSpec& p = sc.payloads[static_cast<size_t>(body - 1)];
-  return p.attachment ? &p : nullptr;
-}
-
-// a body with an initial state of its own: the upper stage, a payload free from the start
-bool has_initial_state(const Scenario& sc, int body) {
-  return body == 0 || sc.payloads[static_cast<size_t>(body - 1)].free_initial.has_value();
-}
-
 // the initial orientation (body -> its frame) and rate (rad/s) of such a body
 Quat& initial_quat(Scenario& sc, int body) {
   return body == 0 ? sc.upper_stage.initial_quat_body_to_frame
@@ -78,11 +39,6 @@ Vec3& initial_rate(Scenario& sc, int body) {
 const Vec3& initial_rate(const Scenario& sc, int body) {
   return body == 0 ? sc.upper_stage.initial_rate_body_radps
                    : sc.payloads[static_cast<size_t>(body - 1)].free_initial->rate_body_radps;
-}
-
-bool actuator_applies(DispersedParameter p, const ActuatorSpec& a) {
-  if (p == DispersedParameter::kFMaxN) return a.model == ActuatorModel::kCosine;
-  return a.model == ActuatorModel::kStroke;
 }
 
 // the rules of validate() for what a draw changes
@@ -123,125 +79,6 @@ double draw_scalar(DrawEngine& rng, double current, double sigma_abs, double k, 
 
 }  // namespace
 
-const char* dispersed_parameter_name(DispersedParameter p) {
-  for (const ParameterInfo& i : kParameters)
-    if (i.p == p) return i.name;
-  return "?";
-}
-
-std::optional<DispersedParameter> dispersed_parameter_from_name(const std::string& name) {
-  for (const ParameterInfo& i : kParameters)
-    if (name == i.name) return i.p;
-  return std::nullopt;
-}
-
-std::string dispersed_parameter_names() {
-  std::string s;
-  for (const ParameterInfo& i : kParameters) s += (s.empty() ? "" : ", ") + std::string(i.name);
-  return s;
-}
-
-bool pattern_matches(const std::string& pattern, const std::string& name) {
-  // iterative glob with backtracking to the last '*'
-  size_t p = 0, n = 0, star = std::string::npos, mark = 0;
-  while (n < name.size()) {
-    if (p < pattern.size() && pattern[p] == '*') {
-      star = p++;
-      mark = n;
-    } else if (p < pattern.size() && pattern[p] == name[n]) {
-      ++p;
-      ++n;
-    } else if (star != std::string::npos) {
-      p = star + 1;
-      n = ++mark;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
-}
-
-std::vector<std::string> dispersion_value_names(const Scenario& sc, const DispersionEntry& e,
-                                                int body) {
-  const std::string base = body_spec(sc, body).name + "." + dispersed_parameter_name(e.parameter);
-  std::vector<std::string> names;
-  switch (e.parameter) {
-    case DispersedParameter::kMassKg:
-      names.push_back(base);
-      break;
-    case DispersedParameter::kMoiKgm2:
-      for (const char* a : kMoiAxes) names.push_back(base + "." + a);
-      break;
-    case DispersedParameter::kPoiKgm2:
-      for (const char* a : kPoiAxes) names.push_back(base + "." + a);
-      break;
-    case DispersedParameter::kCogBodyM:
-      for (const char* a : kCogAxes) names.push_back(base + "." + a);
-      break;
-    case DispersedParameter::kAttitudeDeg:
-    case DispersedParameter::kRateBodyDps:
-      if (has_initial_state(sc, body))
-        for (const char* a : kCogAxes) names.push_back(base + "." + a);
-      break;
-    case DispersedParameter::kAocsNaturalFrequencyRadps:
-    case DispersedParameter::kAocsDampingRatio:
-    case DispersedParameter::kAocsRateTimeConstantS:
-      if (body == 0 && sc.aocs.enabled) names.push_back(base);
-      break;
-    case DispersedParameter::kAocsTorqueLimitNm:
-      if (body == 0 && sc.aocs.enabled)
-        for (const char* a : kCogAxes) names.push_back(base + "." + a);
-      break;
-    case DispersedParameter::kTSepS:
-    case DispersedParameter::kTActS:
-      if (separating_payload(sc, body)) names.push_back(base);
-      break;
-    case DispersedParameter::kStrokeM:
-    case DispersedParameter::kFkN:
-    case DispersedParameter::kFMaxN:
-      if (const PayloadSpec* p = separating_payload(sc, body)) {
-        const auto& acts = p->separation.actuators;
-        for (size_t i = 0; i < acts.size(); ++i)
-          if (actuator_applies(e.parameter, acts[i]))
-            names.push_back(base + "[" + std::to_string(i) + "]");
-      }
-      break;
-  }
-  return names;
-}
-
-namespace {
-
-// the bodies an entry applies to, in scenario order
-std::vector<int> matched_bodies(const Scenario& sc, const DispersionEntry& e) {
-  std::vector<int> out;
-  const int n = 1 + static_cast<int>(sc.payloads.size());
-  for (int b = 0; b < n; ++b)
-    if (pattern_matches(e.target, body_spec(sc, b).name)) out.push_back(b);
-  return out;
-}
-
-// a name unique in the record (a second entry on the same value gets "#entry")
-std::string unique_name(std::map<std::string, int>& used, const std::string& name, size_t entry) {
-  if (used[name]++ == 0) return name;
-  return name + "#" + std::to_string(entry);
-}
-
-}  // namespace
-
-std::vector<std::string> dispersion_value_names(const Scenario& sc) {
-  std::vector<std::string> out;
-  std::map<std::string, int> used;
-  for (size_t ei = 0; ei < sc.dispersions.entries.size(); ++ei) {
-    const DispersionEntry& e = sc.dispersions.entries[ei];
-    for (int b : matched_bodies(sc, e))
-      for (const std::string& n : dispersion_value_names(sc, e, b))
-        out.push_back(unique_name(used, n, ei));
-  }
-  return out;
-}
-
 std::uint64_t aocs_noise_seed(std::uint64_t run_seed) {
   return mix64(run_seed ^ 0xA0C5A0C5A0C5A0C5ull);
 }
@@ -268,13 +105,13 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, DrawEngine& rng, Draw
     const double k = e.truncate_sigma;
     // sigma in the parameter's unit, relative to the nominal (loaded) value
     auto sigma_of = [&](double nominal) { return e.relative ? e.sigma * std::abs(nominal) : e.sigma; };
-    for (int b : matched_bodies(sc, e)) {
+    for (int b : dispersion_matched_bodies(sc, e)) {
       const std::vector<std::string> names = dispersion_value_names(sc, e, b);
       if (names.empty()) continue;
       auto record = [&](size_t i, double v) {
-        out.values.emplace_back(unique_name(used, names[i], ei), v);
+        out.values.emplace_back(dispersion_unique_name(used, names[i], ei), v);
       };
-      const BodySpec& nominal = body_spec(sc, b);
+      const BodySpec& nominal = dispersion_body(sc, b);
       BodySpec& body = body_spec(*d, b);
       MassProperties& mp = body.mass;
       switch (e.parameter) {
@@ -424,7 +261,7 @@ std::shared_ptr<Scenario> draw_entries(const Scenario& sc, DrawEngine& rng, Draw
           const auto& acts0 = sc.payloads[static_cast<size_t>(b - 1)].separation.actuators;
           size_t n = 0;
           for (size_t i = 0; i < acts.size(); ++i) {
-            if (!actuator_applies(e.parameter, acts[i])) continue;
+            if (!dispersion_actuator_applies(e.parameter, acts[i])) continue;
             ActuatorSpec& a = acts[i];
             if (e.parameter == DispersedParameter::kFMaxN) {
               a.f_max_n = draw_scalar(rng, a.f_max_n, sigma_of(acts0[i].f_max_n), k,

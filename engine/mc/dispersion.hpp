@@ -13,29 +13,11 @@
 #include <vector>
 
 #include "core/draw_engine.hpp"
+#include "scenario/dispersion_names.hpp"
 #include "scenario/dispersion_spec.hpp"
 #include "scenario/scenario.hpp"
 
 namespace mast {
-
-/// "mass_kg", "moi_kgm2", ... (the scenario key of the parameter).
-const char* dispersed_parameter_name(DispersedParameter p);
-/// The parameter of a key, or nullopt.
-std::optional<DispersedParameter> dispersed_parameter_from_name(const std::string& name);
-/// All parameter keys, comma separated (for messages).
-std::string dispersed_parameter_names();
-
-/// Glob match of a name against a pattern where '*' matches any run of characters.
-bool pattern_matches(const std::string& pattern, const std::string& name);
-
-/// The names of the values one entry draws for one body, in draw order; empty when the
-/// parameter does not apply to the body (t_sep_s of the upper stage, stroke_m of a payload
-/// without stroke actuators, ...). body 0 is the upper stage, then the payloads.
-std::vector<std::string> dispersion_value_names(const Scenario& sc, const DispersionEntry& e,
-                                                int body);
-/// The names of every value the scenario's dispersions draw, in draw order (the columns of
-/// runs.csv): entries in file order, matched bodies in scenario order, components in order.
-std::vector<std::string> dispersion_value_names(const Scenario& sc);
 
 /// The seed of run `run` of a campaign.
 std::uint64_t run_seed(std::uint64_t campaign_seed, std::int64_t run);
@@ -65,10 +47,6 @@ class DispersionError : public std::runtime_error {
 
 /// Most rejections of one draw before DispersionError.
 constexpr int kMaxRejections = 10000;
-/// Smallest truncate_sigma the loader accepts: 8 % of the draws are kept at 0.1, so
-/// kMaxRejections draws in a row beyond it have a probability of ~1e-362.
-constexpr double kMinTruncateSigma = 0.1;
-
 /// The scenario of run `run`: a copy of sc with every dispersion drawn and applied. Records the
 /// drawn values in out (cleared first); the AOCS sensing noise is seeded from the run's seed
 /// (aocs_noise_seed). Each drawn value is re-drawn until the rules of scenario/validate.hpp

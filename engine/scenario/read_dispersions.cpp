@@ -1,6 +1,6 @@
 // Reader of the Monte Carlo dispersions section (paper §4.3, Table 3; docs/monte_carlo.md).
 
-#include "mc/dispersion.hpp"
+#include "scenario/dispersion_names.hpp"
 #include "scenario/read_sections.hpp"
 
 namespace mast::detail {

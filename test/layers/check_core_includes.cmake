@@ -7,7 +7,7 @@ file(GLOB core_files
      ${SOURCE_DIR}/engine/core/*.?pp ${SOURCE_DIR}/engine/environment/*.?pp
      ${SOURCE_DIR}/engine/dynamics/*.?pp ${SOURCE_DIR}/engine/geometry/*.?pp
      ${SOURCE_DIR}/engine/sim/*.?pp)
-foreach(model scenario.hpp dispersion_spec.hpp assembly.hpp assembly.cpp validate.hpp
+foreach(model scenario.hpp dispersion_spec.hpp dispersion_names.hpp dispersion_names.cpp assembly.hpp assembly.cpp validate.hpp
         validate.cpp diagnostics.hpp diagnostics.cpp check_actuation.cpp check_work.cpp)
   list(APPEND core_files ${SOURCE_DIR}/engine/scenario/${model})
 endforeach()

@@ -57,52 +57,6 @@ Moments moments(const std::vector<double>& x) {
 
 }  // namespace
 
-TEST_CASE("dispersions: glob patterns") {
-  CHECK(pattern_matches("*", "upper_stage"));
-  CHECK(pattern_matches("nano_*", "nano_b"));
-  CHECK_FALSE(pattern_matches("nano_*", "sat_a"));
-  CHECK(pattern_matches("*_a", "sat_a"));
-  CHECK(pattern_matches("s*t*a", "sat_a"));
-  CHECK(pattern_matches("upper_stage", "upper_stage"));
-  CHECK_FALSE(pattern_matches("upper", "upper_stage"));
-  CHECK(pattern_matches("**b", "nano_b"));
-  CHECK_FALSE(pattern_matches("", "x"));
-}
-
-TEST_CASE("dispersions: loader section and its errors with JSON paths") {
-  const auto sc = load_ok(R"([
-    {"target": "*", "parameter": "mass_kg", "sigma": 0.02, "relative": true},
-    {"target": "nano_*", "parameter": "stroke_m", "sigma": 0.002, "truncate_sigma": 3}])");
-  REQUIRE(sc->dispersions.entries.size() == 2);
-  CHECK(sc->dispersions.entries[0].relative);
-  CHECK(sc->dispersions.entries[1].truncate_sigma == 3.0);
-  CHECK(dispersion_value_names(*sc) ==
-        std::vector<std::string>{"upper_stage.mass_kg", "sat_a.mass_kg", "nano_b.mass_kg",
-                                 "nano_b.stroke_m[0]"});
-
-  CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass", "sigma": 1}])"),
-                  "/dispersions/0/parameter", "unknown parameter \"mass\""));
-  CHECK(has_error(load_errors(R"([{"target": "pico_*", "parameter": "mass_kg", "sigma": 1}])"),
-                  "/dispersions/0/target", "matches no body"));
-  CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg", "sigma": -1}])"),
-                  "/dispersions/0/sigma", "must be >= 0"));
-  CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg", "sigma": 1,
-                                   "truncate_sigma": 0}])"),
-                  "/dispersions/0/truncate_sigma", "must be >= 0.1 (got 0)"));
-  CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg"}])"),
-                  "/dispersions/0/sigma", "is required"));
-  CHECK(has_error(load_errors(R"([{"target": "*", "parameter": "mass_kg", "sigma": 1,
-                                   "sigma_kg": 1}])"),
-                  "/dispersions/0/sigma_kg", ""));
-  CHECK(has_error(load_errors(R"([{"target": "upper_stage", "parameter": "t_sep_s", "sigma": 1}])"),
-                  "/dispersions/0/parameter", "applies to none"));
-  CHECK(has_error(load_errors(R"([{"target": "sat_a", "parameter": "stroke_m", "sigma": 1}])"),
-                  "/dispersions/0/parameter", "applies to none"));
-  CHECK(has_error(load_errors(R"([{"target": "", "parameter": "mass_kg", "sigma": 1}])"),
-                  "/dispersions/0/target", "must not be empty"));
-  CHECK(has_error(load_errors(R"({"target": "*"})"), "/dispersions", "must be an array"));
-}
-
 TEST_CASE("dispersions: seeds depend only on (campaign seed, run)") {
   const auto sc = load_ok(R"([
     {"target": "*", "parameter": "mass_kg", "sigma": 0.02, "relative": true},
