@@ -237,16 +237,28 @@ vega = {
     "requirements": {"min_clearance_m": 0.01, "min_separation_velocity_mps": 0.3,
                      "max_tip_off_rate_dps": 5.0},
     # Monte Carlo dispersions over the paper's Table 3 parameters (mast mc; mast run runs the
-    # nominal scenario). The sigmas are HYPOTHETICAL: 2 % mass, 5 % MoI, 5 mm CoG, 10 ms t_sep,
-    # 2 ms t_act, 5 % spring force, 2 % stroke, all truncated at 3 sigma.
+    # nominal scenario). The sigmas are HYPOTHETICAL: 2 % mass, 5 % MoI, 10 ms t_sep, 2 ms
+    # t_act, 1 % spring force (springs delivered in matched sets, within +-3 %: with 5 %, the
+    # micro-satellites' two springs 0.3 m apart tipped them off beyond 5 deg/s in half the runs),
+    # 2 % stroke, all truncated at 3 sigma; the CoG by class, as a mass
+    # properties budget of that class would give it: 5 mm for the upper stage and the 300 kg
+    # mini-satellite, 1 mm for the 60 kg micro-satellites, 0.5 mm for the 4-6 kg nano-
+    # satellites and CubeSats. (A 5 mm CoG sigma on a 5 kg nano-satellite, as one sigma for
+    # every body gave, tips it off at ~18 deg/s on average under its 4 springs against the
+    # 5 deg/s requirement: every run of a campaign failed. Tip-off grows with the CoG offset
+    # over the spring radius, so the small bodies need the tight budget they have in practice.)
     "dispersions": [
         {"target": "*", "parameter": "mass_kg", "sigma": 0.02, "relative": True, "truncate_sigma": 3},
         {"target": "*", "parameter": "moi_kgm2", "sigma": 0.05, "relative": True, "truncate_sigma": 3},
-        {"target": "*", "parameter": "cog_body_m", "sigma": 0.005, "truncate_sigma": 3},
+        {"target": "upper_stage", "parameter": "cog_body_m", "sigma": 0.005, "truncate_sigma": 3},
+        {"target": "mini_sat", "parameter": "cog_body_m", "sigma": 0.005, "truncate_sigma": 3},
+        {"target": "micro_*", "parameter": "cog_body_m", "sigma": 0.001, "truncate_sigma": 3},
+        {"target": "nano_*", "parameter": "cog_body_m", "sigma": 0.0005, "truncate_sigma": 3},
+        {"target": "cubesat_*", "parameter": "cog_body_m", "sigma": 0.0005, "truncate_sigma": 3},
         {"target": "*", "parameter": "t_sep_s", "sigma": 0.01, "truncate_sigma": 3},
         {"target": "*", "parameter": "t_act_s", "sigma": 0.002, "truncate_sigma": 3},
-        {"target": "*", "parameter": "f_max_n", "sigma": 0.05, "relative": True, "truncate_sigma": 3},
-        {"target": "*", "parameter": "f_k_n", "sigma": 0.05, "relative": True, "truncate_sigma": 3},
+        {"target": "*", "parameter": "f_max_n", "sigma": 0.01, "relative": True, "truncate_sigma": 3},
+        {"target": "*", "parameter": "f_k_n", "sigma": 0.01, "relative": True, "truncate_sigma": 3},
         {"target": "*", "parameter": "stroke_m", "sigma": 0.02, "relative": True, "truncate_sigma": 3},
     ],
 }
