@@ -7,6 +7,7 @@
 #include "mc/campaign_files.hpp"
 #include "mc/dir_lock.hpp"
 #include "output/run_outputs.hpp"
+#include "scenario/input_digest.hpp"
 #include "scenario/load_scenario.hpp"
 
 namespace mast {
@@ -56,9 +57,10 @@ std::int64_t merge_campaigns(const std::vector<std::string>& dirs, const std::st
   write_file_atomically((dir / "campaign.json").string(), campaign_json(merged));
   write_file_atomically((dir / "runs.csv").string(), text);
   const RunsNumbers t = read_runs_csv_numbers((dir / "runs.csv").string(), summary_column);
-  // the requirements come from the scenario, when it is there unchanged
+  // the requirements come from the scenario, when it and every file it reads (the AOCS file)
+  // are there unchanged
   const LoadResult sc = load_scenario_file(merged.scenario_path);
-  const bool same = sc.ok() && text_digest(sc.text) == merged.scenario_digest;
+  const bool same = sc.ok() && inputs_digest(sc.text, sc.referenced_files) == merged.scenario_digest;
   write_file_atomically((dir / "mc_summary.json").string(),
                         campaign_summary_json(t, merged, out_dir,
                                               same ? &sc.scenario->requirements : nullptr));
