@@ -1,4 +1,4 @@
-// Tests of the loader's separation keys (scenarios/SCHEMA.md): separation step keys, the upper
+// Tests of read_separation.cpp, the loader's separation keys (scenarios/SCHEMA.md): separation step keys, the upper
 // stage's long axis, dispensers, CubeSats in slots, separation systems with actuators, and
 // separation sequences. One bad scenario per rule, each checked for its JSON path, message
 // and error count; then the valid base and its defaults, in SI units.
