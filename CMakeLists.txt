@@ -167,6 +167,8 @@ add_test(NAME layers.core_is_pure
 set_target_properties(${MAST_LAYERS} PROPERTIES CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 target_sources(mast_shared PRIVATE bindings_c/mast_c.cpp)
+# mast.h: dllexport while building the library, dllimport for its consumers (Windows)
+target_compile_definitions(mast_shared PRIVATE MAST_BUILDING_LIBRARY)
 target_compile_options(mast_shared PRIVATE ${MAST_WARNINGS})
 target_include_directories(mast_shared PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/bindings_c/include>)
 set_target_properties(mast_shared PROPERTIES CXX_VISIBILITY_PRESET hidden
@@ -182,6 +184,12 @@ add_executable(mast_host bindings_c/examples/host.c)
 set_target_properties(mast_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(mast_host PRIVATE -Wall -Wextra -pedantic -Werror)
 target_link_libraries(mast_host PRIVATE mast_shared)
+
+# the host loop's CPU time in C (against bindings_c/python/bench_loop.py; not a test)
+add_executable(mast_loop_cpu bindings_c/examples/loop_cpu.c)
+set_target_properties(mast_loop_cpu PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(mast_loop_cpu PRIVATE -Wall -Wextra -pedantic -Werror)
+target_link_libraries(mast_loop_cpu PRIVATE mast_shared)
 
 # C API tests: C99, strict warnings, against the shared library
 find_package(Threads REQUIRED)
@@ -217,6 +225,34 @@ if(MAST_PYTHON3)
                    ${CMAKE_SOURCE_DIR}/scenarios/separation_demo.json
                    ${CMAKE_SOURCE_DIR}/test/c_api/mc_small.json python_example_mc)
   set_tests_properties(c_api.python_example PROPERTIES
+                       ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
+  # the module's test and its pip install with Debian's python3 when there (make deps gives it
+  # numpy, pip, setuptools and wheel: the numpy arrays are tested, and pip works offline),
+  # else with the python3 on the path (without numpy the test checks numpy=True's error)
+  find_program(MAST_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  set(MAST_MODULE_PYTHON3 ${MAST_PYTHON3})
+  if(MAST_DEBIAN_PYTHON3)
+    set(MAST_MODULE_PYTHON3 ${MAST_DEBIAN_PYTHON3})
+  endif()
+  add_test(NAME c_api.python_module
+           COMMAND ${MAST_MODULE_PYTHON3} ${CMAKE_SOURCE_DIR}/bindings_c/python/test_mast.py
+                   ${CMAKE_SOURCE_DIR} python_module_work)
+  set_tests_properties(c_api.python_module PROPERTIES
+                       ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
+  if(NOT MAST_MODULE_PYTHON3 STREQUAL MAST_PYTHON3)
+    # and the other Python too (numpy or not, the module works)
+    add_test(NAME c_api.python_module_path_python
+             COMMAND ${MAST_PYTHON3} ${CMAKE_SOURCE_DIR}/bindings_c/python/test_mast.py
+                     ${CMAKE_SOURCE_DIR} python_module_work2)
+    set_tests_properties(c_api.python_module_path_python PROPERTIES
+                         ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
+  endif()
+  # pip-installable from the checkout (a copy of bindings_c/python, so that the build's files
+  # stay out of the source tree; offline: the installed setuptools, no index)
+  add_test(NAME c_api.python_pip_install
+           COMMAND sh ${CMAKE_SOURCE_DIR}/test/c_api/python_pip_install.sh ${MAST_MODULE_PYTHON3}
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(c_api.python_pip_install PROPERTIES
                        ENVIRONMENT "MAST_LIBRARY=$<TARGET_FILE:mast_shared>")
 endif()
 

@@ -7,7 +7,10 @@ OUT ?= out/$(basename $(notdir $(SCENARIO)))
 
 # Debian 12 packages the build needs (checked with dpkg, installed only when missing).
 DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev \
-            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js libnlopt-dev libopenmpi-dev openmpi-bin
+            nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js libnlopt-dev libopenmpi-dev openmpi-bin \
+            python3-numpy python3-pip python3-setuptools python3-wheel
+# (python3-numpy: the Python module's arrays (bindings_c/python, optional there, tested with it);
+# python3-pip, -setuptools, -wheel: `pip install bindings_c/python` offline, tested by make test)
 # what `make test-browser` needs on top (headless Chromium opens the reports)
 BROWSER_PKGS := chromium python3
 
@@ -57,7 +60,7 @@ test-asan: deps
 	cd build-asan && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -E '^c_api\.python_example$$'
 
 # ThreadSanitizer on the code that runs concurrently: two simulations on two threads through
-# the C ABI (c_api_threads_test), batch campaigns on worker threads (c_api_mc_threads_test),
+# the C ABI (c_api_threads_test), two threads reading one handle (c_api_const_threads_test), batch campaigns on worker threads (c_api_mc_threads_test),
 # and the campaign tests (test/mc: forked workers and worker threads, SIGKILL/SIGINT + resume,
 # the directory lock; mast_tests_mc, with the mast binary instrumented too).
 # test/tsan.supp holds the (justified) suppressions for the uninstrumented Debian libode.
@@ -68,8 +71,9 @@ test-tsan: deps
 	  -DCMAKE_C_FLAGS="$(TSAN_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
 	  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread"
 	cmake --build build-tsan -j $(JOBS) --target mast_tests_mc mast c_api_threads_test \
-	  c_api_mc_threads_test
+	  c_api_mc_threads_test c_api_const_threads_test
 	cd build-tsan && $(TSAN_ENV) ./c_api_threads_test
+	cd build-tsan && $(TSAN_ENV) ./c_api_const_threads_test
 	cd build-tsan && $(TSAN_ENV) ./c_api_mc_threads_test
 	cd build-tsan && $(TSAN_ENV) ./mast_tests_mc
 

@@ -8,6 +8,9 @@
 #include <cstring>
 #include <exception>
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -23,6 +26,7 @@
 #include "core/frames.hpp"
 #include "mast/version.hpp"
 #include "mc/campaign.hpp"
+#include "mc/dir_lock.hpp"
 #include "mc/dispersion.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
@@ -32,33 +36,64 @@ static_assert(MAST_VERSION_NUMBER ==
               "bindings_c/include/mast/mast.h: MAST_VERSION_NUMBER does not match the project");
 
 struct mast_sim {
+  // unique over the process's life (never reused, unlike an address): keys the messages
+  std::uint64_t id = 0;
   std::shared_ptr<const mast::Scenario> scenario;
   std::unique_ptr<mast::Simulation> sim;
   bool failed = false;
   std::string failure;  // the numerical failure's message while failed
   std::size_t event_cursor = 0;
-  // the detail texts of the events returned so far, formatted from their numbers on the first
-  // request (a node's text stays put until mast_reset)
-  mutable std::map<std::size_t, std::string> event_details;
+  // the detail texts of the events so far, formatted by the calls that advance the sim (a
+  // const query never writes the handle); a deque: an element stays put until mast_reset
+  std::deque<std::string> event_details;
   // the Monte Carlo draw the scenario was made with (MAST_CREATE_DISPERSED; seed 0 otherwise)
   mast::DrawRecord draw;
-  mutable std::string errmsg;
 };
 
 namespace {
 
 using mast::Vec3;
 
+std::atomic<std::uint64_t> g_next_sim_id{1};
 
-// the status of a call, with its message stored on the handle
+// the messages of the calling thread's last call per handle (handle id -> message): a query
+// writes only here, never to the handle. A map's node stays put, so the pointer mast_errmsg
+// returned stays valid until this thread's next call on that handle (clear() keeps the
+// buffer). Entries of destroyed handles are dropped by mast_destroy on its thread; a thread
+// keeps at most kMaxMessages (the oldest handle's is dropped beyond).
+constexpr std::size_t kMaxMessages = 4096;
+thread_local std::map<std::uint64_t, std::string> t_messages;
+// the size the whole text of this thread's last errbuf call needed (0 before any)
+thread_local std::size_t t_errbuf_needed = 0;
+
+// the status of a call, with its message stored for the calling thread and handle
 mast_status fail(const mast_sim* s, mast_status st, const std::string& msg) {
-  if (s != nullptr) s->errmsg = msg;
+  if (s == nullptr) return st;
+  try {
+    auto it = t_messages.find(s->id);
+    if (it == t_messages.end()) {
+      if (t_messages.size() >= kMaxMessages) t_messages.erase(t_messages.begin());
+      t_messages.emplace(s->id, msg);
+    } else {
+      it->second = msg;
+    }
+  } catch (...) {
+    // out of memory for the message: the status still tells
+  }
   return st;
 }
 
 mast_status ok(const mast_sim* s) {
-  s->errmsg.clear();
+  auto it = t_messages.find(s->id);
+  if (it != t_messages.end()) it->second.clear();
   return MAST_OK;
+}
+
+// after a call that may have added events: their detail texts (formatted once, here)
+void sync_event_details(mast_sim* s) {
+  const auto& ev = s->sim->events();
+  while (s->event_details.size() < ev.size())
+    s->event_details.push_back(mast::event_detail(ev[s->event_details.size()]));
 }
 
 // runs f, turning every exception into a status; f returns a status itself
@@ -86,6 +121,7 @@ void copy3(const Vec3& v, double* out) {
 }
 
 void write_errbuf(char* buf, std::size_t size, const std::string& text) {
+  t_errbuf_needed = text.size() + 1;
   if (buf == nullptr || size == 0) return;
   const std::size_t n = std::min(text.size(), size - 1);
   std::memcpy(buf, text.data(), n);
@@ -157,7 +193,7 @@ mast_status advancing(mast_sim* s, const char* fn, F&& f) {
     return fail(s, MAST_FAILED_STATE,
                 std::string(fn) + ": the sim failed numerically (" + s->failure +
                     "); call mast_reset");
-  return guarded(s, fn, [&]() -> mast_status {
+  const mast_status st = guarded(s, fn, [&]() -> mast_status {
     try {
       return f();
     } catch (const mast::NumericalFailure& e) {
@@ -166,6 +202,12 @@ mast_status advancing(mast_sim* s, const char* fn, F&& f) {
       return mark_failed(s, fn, std::string("ODE: ") + e.what());
     }
   });
+  try {
+    sync_event_details(s);
+  } catch (...) {
+    return fail(s, MAST_ERROR, std::string(fn) + ": out of memory");
+  }
+  return st;
 }
 
 // reads a caller's options struct of layout T: struct_size at least min_size (the size of the
@@ -200,11 +242,15 @@ std::string load_errors_text(const mast::LoadResult& r) {
   return text.empty() ? "the scenario does not load\n" : text;
 }
 
-mast_status create(mast::LoadResult r, const mast_create_options* options, mast_sim** out,
+// the 0.2.0 size of mast_create_options (before base_dir)
+constexpr std::size_t kCreateOptions020 = offsetof(mast_create_options, base_dir);
+
+mast_status create(mast::LoadResult (*load)(const std::string&, const std::string&),
+                   const std::string& input, const mast_create_options* options, mast_sim** out,
                    char* errbuf, std::size_t errbuf_size) {
   mast_create_options opt;
   std::string err;
-  if (!read_options(options, sizeof(mast_create_options), opt, err, "mast_create_options")) {
+  if (!read_options(options, kCreateOptions020, opt, err, "mast_create_options")) {
     write_errbuf(errbuf, errbuf_size, err);
     return MAST_INVALID_ARGUMENT;
   }
@@ -216,11 +262,13 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
     write_errbuf(errbuf, errbuf_size, "mast_create_options.run must be >= 0 (got " + std::to_string(opt.run) + ")");
     return MAST_INVALID_ARGUMENT;
   }
+  const mast::LoadResult r = load(input, opt.base_dir != nullptr ? opt.base_dir : "");
   if (!r.ok()) {
     write_errbuf(errbuf, errbuf_size, load_errors_text(r));
     return MAST_INVALID_SCENARIO;
   }
   auto h = std::make_unique<mast_sim>();
+  h->id = g_next_sim_id.fetch_add(1);
   h->scenario = r.scenario;
   if (opt.flags & MAST_CREATE_DISPERSED) {
     try {
@@ -237,6 +285,7 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
     write_errbuf(errbuf, errbuf_size, std::string("numerical failure at t = 0: ") + e.what());
     return MAST_NUMERICAL_FAILURE;
   }
+  sync_event_details(h.get());
   *out = h.release();
   write_errbuf(errbuf, errbuf_size, "");
   return MAST_OK;
@@ -246,6 +295,11 @@ mast_status create(mast::LoadResult r, const mast_create_options* options, mast_
 // MAST_ERROR with its message in errbuf
 template <class F>
 mast_status errbuf_guarded(char* errbuf, std::size_t errbuf_size, F&& f) {
+  // a buffer of no bytes cannot even hold the NUL
+  if (errbuf != nullptr && errbuf_size == 0) {
+    t_errbuf_needed = 0;
+    return MAST_INVALID_ARGUMENT;
+  }
   try {
     return f();
   } catch (const std::exception& e) {
@@ -292,19 +346,25 @@ MAST_API const char* mast_status_name(mast_status status) {
       return "MAST_CANCELLED";
     case MAST_IO_ERROR:
       return "MAST_IO_ERROR";
+    case MAST_HOST_STATE_NEEDED:
+      return "MAST_HOST_STATE_NEEDED";
   }
   return "MAST_UNKNOWN";
 }
 
 namespace {
 
-mast::LoadResult load_text(const std::string& text) { return mast::load_scenario_text(text); }
-mast::LoadResult load_file(const std::string& path) { return mast::load_scenario_file(path); }
+mast::LoadResult load_text(const std::string& text, const std::string& base_dir) {
+  return mast::load_scenario_text(text, base_dir);
+}
+mast::LoadResult load_file(const std::string& path, const std::string& base_dir) {
+  return mast::load_scenario_file(path, base_dir);
+}
 
 // the four create calls: out and the input checked, then the scenario loaded (load_scenario_text
 // or load_scenario_file) and the simulation built with the options
 mast_status create_from(const char* fn, const char* input, const char* input_name,
-                        mast::LoadResult (*load)(const std::string&),
+                        mast::LoadResult (*load)(const std::string&, const std::string&),
                         const mast_create_options* options, mast_sim** out, char* errbuf,
                         std::size_t errbuf_size) {
   return errbuf_guarded(errbuf, errbuf_size, [&]() -> mast_status {
@@ -317,7 +377,7 @@ mast_status create_from(const char* fn, const char* input, const char* input_nam
       write_errbuf(errbuf, errbuf_size, std::string(fn) + ": " + input_name + " is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    return create(load(input), options, out, errbuf, errbuf_size);
+    return create(load, input, options, out, errbuf, errbuf_size);
   });
 }
 
@@ -373,8 +433,11 @@ MAST_API mast_status mast_run_seed(const mast_sim* sim, uint64_t* seed) {
   return ok(sim);
 }
 
+MAST_API size_t mast_errbuf_needed(void) { return t_errbuf_needed; }
+
 MAST_API void mast_destroy(mast_sim* sim) {
   if (sim == nullptr) return;
+  t_messages.erase(sim->id);
   try {
     delete sim;
   } catch (...) {
@@ -384,7 +447,8 @@ MAST_API void mast_destroy(mast_sim* sim) {
 
 MAST_API const char* mast_errmsg(const mast_sim* sim) {
   if (sim == nullptr) return "sim is NULL";
-  return sim->errmsg.c_str();
+  const auto it = t_messages.find(sim->id);
+  return it == t_messages.end() ? "" : it->second.c_str();
 }
 
 MAST_API mast_status mast_reset(mast_sim* sim) {
@@ -398,6 +462,7 @@ MAST_API mast_status mast_reset(mast_sim* sim) {
     } catch (const mast::NumericalFailure& e) {
       return mark_failed(sim, "mast_reset", e.what());
     }
+    sync_event_details(sim);
     return ok(sim);
   });
 }
@@ -406,7 +471,17 @@ MAST_API mast_status mast_step(mast_sim* sim, int32_t n) {
   MAST_CHECK_SIM(sim);
   if (n < 0) return fail(sim, MAST_INVALID_ARGUMENT, "mast_step: n must be >= 0 (got " + std::to_string(n) + ")");
   return advancing(sim, "mast_step", [&]() -> mast_status {
-    for (int32_t i = 0; i < n && !sim->sim->finished(); ++i) sim->sim->step();
+    for (int32_t i = 0; i < n && !sim->sim->finished(); ++i) {
+      const double t0 = sim->sim->time_s();
+      if (sim->sim->host_driven() && t0 >= sim->sim->prescribed_until_s()) {
+        if (i > 0) break;
+        return fail(sim, MAST_HOST_STATE_NEEDED,
+                    "mast_step: host-driven mode: the upper stage's motion is prescribed up to " +
+                        std::to_string(sim->sim->prescribed_until_s()) +
+                        " s, the current time; call mast_set_upper_stage_state first");
+      }
+      sim->sim->step();
+    }
     return ok(sim);
   });
 }
@@ -459,6 +534,13 @@ MAST_API mast_status mast_stopped_by_collision(const mast_sim* sim, int32_t* sto
   return ok(sim);
 }
 
+MAST_API mast_status mast_failed(const mast_sim* sim, int32_t* failed) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, failed, "mast_failed");
+  *failed = sim->failed ? 1 : 0;
+  return ok(sim);
+}
+
 MAST_API mast_status mast_body_count(const mast_sim* sim, int32_t* count) {
   MAST_CHECK_SIM(sim);
   MAST_CHECK_OUT(sim, count, "mast_body_count");
@@ -506,6 +588,32 @@ MAST_API mast_status mast_body_state(const mast_sim* sim, int32_t index, struct 
   });
 }
 
+MAST_API mast_status mast_body_states(const mast_sim* sim, int32_t n, double* states) {
+  MAST_CHECK_SIM(sim);
+  const int32_t count = sim->sim->body_count();
+  if (n < 0 || n > count)
+    return fail(sim, MAST_OUT_OF_RANGE,
+                "mast_body_states: n = " + std::to_string(n) + " is outside 0.." +
+                    std::to_string(count) + " (the body count)");
+  if (n > 0 && states == nullptr)
+    return fail(sim, MAST_INVALID_ARGUMENT, "mast_body_states: states is NULL");
+  return guarded(sim, "mast_body_states", [&]() -> mast_status {
+    for (int32_t i = 0; i < n; ++i) {
+      const mast::BodyStateEci s = sim->sim->body_state_eci(i);
+      double* row = states + static_cast<std::ptrdiff_t>(i) * MAST_STATE_COLUMNS;
+      copy3(s.pos_eci_m, row + MAST_STATE_POS_ECI_M);
+      copy3(s.vel_eci_mps, row + MAST_STATE_VEL_ECI_MPS);
+      double* q = row + MAST_STATE_QUAT_BODY_TO_ECI_WXYZ;
+      q[0] = s.quat_body_to_eci.w();
+      q[1] = s.quat_body_to_eci.x();
+      q[2] = s.quat_body_to_eci.y();
+      q[3] = s.quat_body_to_eci.z();
+      copy3(s.rate_body_radps, row + MAST_STATE_RATE_BODY_RADPS);
+    }
+    return ok(sim);
+  });
+}
+
 MAST_API mast_status mast_body_state_lvlh(const mast_sim* sim, int32_t index,
                                           struct mast_body_state_lvlh* out) {
   MAST_CHECK_SIM(sim);
@@ -538,9 +646,8 @@ static void fill_event(const mast_sim* sim, std::size_t k, struct mast_event* ou
   out->body = e.body;
   out->other = e.other;
   out->kind_name = mast::event_kind_name(e.kind);
-  auto it = sim->event_details.find(k);
-  if (it == sim->event_details.end()) it = sim->event_details.emplace(k, mast::event_detail(e)).first;
-  out->detail = it->second.c_str();
+  // formatted by the call that added the event (sync_event_details)
+  out->detail = k < sim->event_details.size() ? sim->event_details[k].c_str() : "";
 }
 
 MAST_API mast_status mast_event(const mast_sim* sim, int32_t k, struct mast_event* out) {
@@ -660,23 +767,39 @@ MAST_API mast_status mast_separate_now(mast_sim* sim, int32_t body) {
   });
 }
 
-MAST_API mast_status mast_apply_host_force(mast_sim* sim, int32_t body, const double force_eci_n[3],
-                                           const double torque_body_nm[3]) {
+namespace {
+
+// mast_apply_host_force and mast_apply_host_load_eci: the torque in the body's axes or ECI's
+mast_status apply_host_load(mast_sim* sim, const char* fn, int32_t body, const double* force_eci_n,
+                            const double* torque, bool torque_eci) {
   MAST_CHECK_SIM(sim);
-  if (mast_status st = check_body(sim, "mast_apply_host_force", body)) return st;
-  if ((force_eci_n != nullptr && !finite3(force_eci_n)) ||
-      (torque_body_nm != nullptr && !finite3(torque_body_nm)))
-    return fail(sim, MAST_INVALID_ARGUMENT, "mast_apply_host_force: a component is not finite");
+  if (mast_status st = check_body(sim, fn, body)) return st;
+  if ((force_eci_n != nullptr && !finite3(force_eci_n)) || (torque != nullptr && !finite3(torque)))
+    return fail(sim, MAST_INVALID_ARGUMENT, std::string(fn) + ": a component is not finite");
   if (body == 0 && sim->sim->host_driven())
     return fail(sim, MAST_WRONG_MODE,
-                "mast_apply_host_force: the upper stage is prescribed by the host (host-driven mode)");
-  return advancing(sim, "mast_apply_host_force", [&]() -> mast_status {
+                std::string(fn) + ": the upper stage is prescribed by the host (host-driven mode)");
+  return advancing(sim, fn, [&]() -> mast_status {
     const Vec3 f = force_eci_n ? Vec3(force_eci_n[0], force_eci_n[1], force_eci_n[2]) : Vec3::Zero();
-    const Vec3 t =
-        torque_body_nm ? Vec3(torque_body_nm[0], torque_body_nm[1], torque_body_nm[2]) : Vec3::Zero();
+    Vec3 t = torque ? Vec3(torque[0], torque[1], torque[2]) : Vec3::Zero();
+    // held in the body's axes over the step (its attitude now is the step's start)
+    if (torque_eci) t = sim->sim->body_state_eci(body).quat_body_to_eci.conjugate() * t;
     sim->sim->add_host_load(body, f, t);
     return ok(sim);
   });
+}
+
+}  // namespace
+
+MAST_API mast_status mast_apply_host_force(mast_sim* sim, int32_t body, const double force_eci_n[3],
+                                           const double torque_body_nm[3]) {
+  return apply_host_load(sim, "mast_apply_host_force", body, force_eci_n, torque_body_nm, false);
+}
+
+MAST_API mast_status mast_apply_host_load_eci(mast_sim* sim, int32_t body,
+                                              const double force_eci_n[3],
+                                              const double torque_eci_nm[3]) {
+  return apply_host_load(sim, "mast_apply_host_load_eci", body, force_eci_n, torque_eci_nm, true);
 }
 
 MAST_API mast_status mast_set_upper_stage_state(mast_sim* sim, double t_s,
@@ -721,12 +844,136 @@ MAST_API mast_status mast_host_driven(const mast_sim* sim, int32_t* on, double* 
   return ok(sim);
 }
 
+MAST_API mast_status mast_host_reaction(const mast_sim* sim, struct mast_host_reaction* out) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, out, "mast_host_reaction");
+  std::memset(out, 0, sizeof *out);
+  out->t1_s = sim->sim->time_s();
+  out->t0_s = out->t1_s;
+  if (!sim->sim->host_driven()) return ok(sim);
+  const mast::HostReaction& r = sim->sim->host_reaction();
+  out->t0_s = r.t0_s;
+  copy3(r.impulse_ns, out->impulse_eci_ns);
+  copy3(r.angular_impulse_nms, out->angular_impulse_eci_nms);
+  copy3(r.drag_impulse_ns, out->drag_impulse_eci_ns);
+  copy3(r.last_force_n, out->last_force_eci_n);
+  copy3(r.last_torque_nm, out->last_torque_eci_nm);
+  out->last_dt_s = r.last_dt_s;
+  return ok(sim);
+}
+
+MAST_API mast_status mast_aocs_command(const mast_sim* sim, struct mast_aocs_command* out) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, out, "mast_aocs_command");
+  std::memset(out, 0, sizeof *out);
+  out->t_next_tick_s = -1.0;
+  out->t_burn_end_s = -1.0;
+  if (!sim->scenario->aocs.enabled) return ok(sim);
+  copy3(sim->sim->aocs_torque_body_nm(), out->torque_body_nm);
+  copy3(sim->sim->thrust_from_now_eci_n(), out->thrust_eci_n);
+  const double tick = sim->sim->next_aocs_tick_s();
+  out->t_next_tick_s = std::isfinite(tick) ? tick : -1.0;
+  out->t_burn_end_s = sim->sim->burn_end_s();
+  return ok(sim);
+}
+
+MAST_API mast_status mast_body_mass(const mast_sim* sim, int32_t index, struct mast_body_mass* out) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, out, "mast_body_mass");
+  if (mast_status st = check_body(sim, "mast_body_mass", index)) return st;
+  std::memset(out, 0, sizeof *out);
+  const mast::MassProperties& mp = sim->sim->body_mass(index);
+  out->mass_kg = mp.mass_kg;
+  copy3(mp.cog_body_m, out->cog_body_m);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out->inertia_cog_body_kgm2[3 * i + j] = mp.inertia_cog_kgm2(i, j);
+  switch (sim->sim->payload_phase(index)) {
+    case mast::PayloadPhase::kComposite:
+      out->phase = MAST_PHASE_COMPOSITE;
+      break;
+    case mast::PayloadPhase::kJointed:
+      out->phase = MAST_PHASE_JOINTED;
+      break;
+    case mast::PayloadPhase::kReleased:
+      out->phase = MAST_PHASE_RELEASED;
+      break;
+    case mast::PayloadPhase::kFree:
+      out->phase = MAST_PHASE_FREE;
+      break;
+  }
+  if (index == 0) out->phase = MAST_PHASE_COMPOSITE;
+  return ok(sim);
+}
+
+MAST_API mast_status mast_environment(const mast_sim* sim, struct mast_environment* out) {
+  MAST_CHECK_SIM(sim);
+  MAST_CHECK_OUT(sim, out, "mast_environment");
+  std::memset(out, 0, sizeof *out);
+  const mast::SimulationSpec& spec = sim->scenario->sim;
+  const mast::EarthConstants& e = spec.gravity.earth;
+  out->mu_m3ps2 = e.mu_m3ps2;
+  out->earth_radius_m = e.radius_m;
+  out->j2 = e.j2;
+  out->j3 = e.j3;
+  out->earth_rate_radps = e.rotation_rate_radps;
+  switch (spec.gravity.model) {
+    case mast::GravityModel::kNone:
+      out->gravity_model = MAST_GRAVITY_NONE;
+      break;
+    case mast::GravityModel::kPointMass:
+      out->gravity_model = MAST_GRAVITY_POINT_MASS;
+      break;
+    case mast::GravityModel::kJ2:
+      out->gravity_model = MAST_GRAVITY_J2;
+      break;
+    case mast::GravityModel::kJ3:
+      out->gravity_model = MAST_GRAVITY_J3;
+      break;
+  }
+  out->drag = spec.drag ? 1 : 0;
+  return ok(sim);
+}
+
 }  // extern "C"
 
 namespace {
 
+// the files a campaign writes (as `mast mc`: cli/out_dir.cpp), and their temporaries
+bool is_campaign_output(const std::string& f) {
+  for (const char* n : {"campaign.json", "runs.csv", "mc_summary.json"}) {
+    const std::string name = n;
+    if (f == name || f == name + ".part" || f.rfind(name + ".tmp.", 0) == 0) return true;
+  }
+  return false;
+}
+
+// resume = 0: an out_dir with a previous campaign's outputs is refused unless force (then
+// those files, only those, are removed); "" when ready, else why not
+std::string prepare_campaign_dir(const std::string& dir, bool force) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> found;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (is_campaign_output(e.path().filename().string())) found.push_back(e.path());
+  std::sort(found.begin(), found.end());
+  if (found.empty()) return "";
+  if (!force) {
+    std::string list;
+    for (const fs::path& p : found) list += (list.empty() ? "" : ", ") + p.filename().string();
+    return dir + " holds the outputs of a previous campaign (" + list +
+           "); set resume = 1 to continue it or force = 1 to replace them, or choose another "
+           "out_dir";
+  }
+  for (const fs::path& p : found) {
+    fs::remove(p, ec);
+    if (ec) return "cannot remove " + p.string() + ": " + ec.message();
+  }
+  return "";
+}
+
 // a batch Monte Carlo run over mast::run_campaign (the code of `mast mc`)
-mast_status mc_run(mast::LoadResult r, const std::string& path, const std::string& text,
+mast_status mc_run(mast::LoadResult (*load)(const std::string&, const std::string&),
+                   const std::string& input, const std::string& path,
                    const mast_mc_options* options, mast_mc_result* result, char* errbuf,
                    std::size_t errbuf_size) {
   if (result != nullptr) *result = mast_mc_result{};
@@ -742,13 +989,15 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
     return MAST_INVALID_ARGUMENT;
   }
   if (opt.runs < 1 || opt.workers < 0 || opt.out_dir == nullptr || opt.out_dir[0] == '\0' ||
-      (opt.resume != 0 && opt.resume != 1) || (opt.flags & ~MAST_MC_THREADS) != 0 ||
-      opt.reserved_0_3 != 0) {
+      (opt.resume != 0 && opt.resume != 1) || (opt.force != 0 && opt.force != 1) ||
+      (opt.resume == 1 && opt.force == 1) || (opt.flags & ~MAST_MC_THREADS) != 0) {
     write_errbuf(errbuf, errbuf_size,
                  "mast_mc_run: needs runs >= 1, workers >= 0, a non-empty out_dir, resume 0 or 1, "
-                 "flags of MAST_MC_THREADS only");
+                 "force 0 or 1 (not both 1), flags of MAST_MC_THREADS only");
     return MAST_INVALID_ARGUMENT;
   }
+  mast::LoadResult r = load(input, opt.base_dir != nullptr ? opt.base_dir : "");
+  const std::string text = path.empty() ? input : r.text;
   if (!r.ok()) {
     write_errbuf(errbuf, errbuf_size, load_errors_text(r));
     return MAST_INVALID_SCENARIO;
@@ -765,6 +1014,23 @@ mast_status mc_run(mast::LoadResult r, const std::string& path, const std::strin
   c.out_dir = opt.out_dir;
   c.resume = opt.resume == 1;
   c.worker_threads = (opt.flags & MAST_MC_THREADS) != 0;
+  // one caller per campaign directory, and a new campaign never mixes with an old one's files
+  // (resume is the legitimate reuse; force replaces them), as `mast mc`
+  mast::DirLock lock;
+  try {
+    lock = mast::DirLock::acquire(c.out_dir);
+  } catch (const std::exception& e) {
+    write_errbuf(errbuf, errbuf_size, std::string("mast_mc_run: ") + e.what());
+    return MAST_IO_ERROR;
+  }
+  if (!c.resume) {
+    const std::string why = prepare_campaign_dir(c.out_dir, opt.force == 1);
+    if (!why.empty()) {
+      write_errbuf(errbuf, errbuf_size, "mast_mc_run: " + why);
+      return MAST_IO_ERROR;
+    }
+  }
+  c.caller_holds_lock = true;
   if (opt.progress != nullptr) {
     const mast_mc_progress_fn fn = opt.progress;
     void* user = opt.user;
@@ -807,9 +1073,7 @@ MAST_API mast_status mast_mc_run_file(const char* path, const struct mast_mc_opt
       write_errbuf(errbuf, errbuf_size, "mast_mc_run_file: path is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    mast::LoadResult r = mast::load_scenario_file(path);
-    const std::string text = std::move(r.text);
-    return mc_run(std::move(r), path, text, options, result, errbuf, errbuf_size);
+    return mc_run(load_file, path, path, options, result, errbuf, errbuf_size);
   });
 }
 
@@ -821,8 +1085,7 @@ MAST_API mast_status mast_mc_run_json(const char* json_text, const struct mast_m
       write_errbuf(errbuf, errbuf_size, "mast_mc_run_json: json_text is NULL");
       return MAST_INVALID_ARGUMENT;
     }
-    return mc_run(mast::load_scenario_text(json_text), "", json_text, options, result, errbuf,
-                  errbuf_size);
+    return mc_run(load_text, json_text, "", options, result, errbuf, errbuf_size);
   });
 }
 

@@ -429,7 +429,7 @@ LoadResult load_scenario_text(const std::string& text, const std::string& base_d
   return result;
 }
 
-LoadResult load_scenario_file(const std::string& path) {
+LoadResult load_scenario_file(const std::string& path, const std::string& base_dir) {
   LoadResult result;
   InputFile f = read_input_file(path, kMaxScenarioBytes);
   std::string why;
@@ -461,7 +461,8 @@ LoadResult load_scenario_file(const std::string& path) {
     result.errors.push_back({"", why});
     return result;
   }
-  result = load_scenario_text(f.text, std::filesystem::path(path).parent_path().string());
+  result = load_scenario_text(
+      f.text, base_dir.empty() ? std::filesystem::path(path).parent_path().string() : base_dir);
   result.text = std::move(f.text);
   return result;
 }

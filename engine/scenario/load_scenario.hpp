@@ -34,7 +34,8 @@ constexpr std::size_t kMaxShapesPerBody = 64;
 /// Parses and validates scenario text. base_dir resolves files the scenario names (its AOCS
 /// file); "" means the working directory.
 LoadResult load_scenario_text(const std::string& text, const std::string& base_dir = "");
-/// Reads a file and loads it (errors for unreadable files, directories, oversize files).
-LoadResult load_scenario_file(const std::string& path);
+/// Reads a file and loads it (errors for unreadable files, directories, oversize files). The
+/// files it names are resolved from base_dir; "" means the file's own folder.
+LoadResult load_scenario_file(const std::string& path, const std::string& base_dir = "");
 
 }  // namespace mast

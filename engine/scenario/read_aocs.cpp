@@ -82,6 +82,8 @@ void read_aocs_object(JsonObject& o, AocsSpec& a, const Scenario& sc, const std:
   if (ctl.check_positive("damping_ratio", zeta) && zeta) a.damping_ratio = *zeta;
   const auto tau = ctl.number("rate_time_constant_s", false);
   if (ctl.check_positive("rate_time_constant_s", tau) && tau) a.rate_time_constant_s = *tau;
+  const auto rate = ctl.number("rate_hz", false);
+  if (rate) a.rate_hz = *rate;  // its range: validate()
   if (const auto lim = ctl.vec3("torque_limit_nm", false)) {
     if (!(lim->minCoeff() > 0.0))
       ctl.error("torque_limit_nm", "every torque limit must be > 0");
@@ -179,33 +181,36 @@ void read_aocs(JsonObject& top, Scenario& sc, const std::string& base_dir,
     return;
   }
   const std::string path = (base_dir.empty() || (*file)[0] == '/') ? *file : base_dir + "/" + *file;
+  // where it looked, absolute (a relative name resolves from the working directory or base_dir)
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec).lexically_normal();
+  const std::string looked =
+      ec || std::filesystem::path(path).is_absolute() ? path : path + " (looked at " + abs.string() + ")";
   const InputFile in = read_input_file(path, kMaxScenarioBytes);
   switch (in.problem) {
     case InputFileProblem::kNone:
       break;
     case InputFileProblem::kDirectory:
-      o.error("file", "the AOCS file " + path + " is a directory");
+      o.error("file", "the AOCS file " + looked + " is a directory");
       return;
     case InputFileProblem::kNotRegular:
-      o.error("file", "the AOCS file " + path + " is " + in.detail + ", not a regular file");
+      o.error("file", "the AOCS file " + looked + " is " + in.detail + ", not a regular file");
       return;
     case InputFileProblem::kTooLarge:
-      o.error("file", "the AOCS file " + path + " is too large (more than " +
+      o.error("file", "the AOCS file " + looked + " is too large (more than " +
                           std::to_string(kMaxScenarioBytes) + " bytes)");
       return;
     case InputFileProblem::kMissing:
     case InputFileProblem::kUnreadable:
     case InputFileProblem::kReadError:
-      o.error("file", "cannot open the AOCS file " + path + ": " + in.detail);
+      o.error("file", "cannot open the AOCS file " + looked + ": " + in.detail);
       return;
   }
   const std::string& text = in.text;
   // its digest: a campaign notices an edited AOCS file (mast mc --resume, mast replay)
   // (named by its absolute path: the same file whether the scenario was named relative to the
   // working directory or not, as a campaign's replay names it)
-  std::error_code ec;
-  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
-  files_read.push_back({ec ? path : abs.lexically_normal().string(), text_digest(text)});
+  files_read.push_back({ec ? path : abs.string(), text_digest(text)});
   json doc;
   if (!parse_json_checked(text, "/aocs/file:" + *file, diag, doc)) return;
   // errors in the file are reported as /aocs/file:<name>/<path in the file>

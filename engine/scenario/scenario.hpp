@@ -280,6 +280,10 @@ struct AocsSpec {
   double rate_time_constant_s = 60.0;
   /// Torque limit per body axis, N m.
   Vec3 torque_limit_nm = Vec3(50.0, 50.0, 50.0);
+  /// The controller's rate, Hz: it senses, computes its torque and holds it (zero-order hold)
+  /// on ticks k / rate_hz (k = 0, 1, ...), whatever steps the run is cut into. Typical 1 (the
+  /// default coast step), at most 1000.
+  double rate_hz = 1.0;
   /// Main engine thrust, N, along engine_axis_body (unit).
   double thrust_n = 2450.0;
   Vec3 engine_axis_body = Vec3::UnitZ();

@@ -164,6 +164,9 @@ void validate_aocs(const AocsSpec& a, Diagnostics& diag) {
   positive(diag, "/aocs/controller/natural_frequency_radps", a.natural_frequency_radps);
   positive(diag, "/aocs/controller/damping_ratio", a.damping_ratio);
   positive(diag, "/aocs/controller/rate_time_constant_s", a.rate_time_constant_s);
+  if (!(a.rate_hz > 0.0 && a.rate_hz <= 1000.0))
+    diag.add("/aocs/controller/rate_hz",
+             "must be in (0, 1000] Hz (got " + num(a.rate_hz) + ")");
   if (!(a.torque_limit_nm.minCoeff() > 0.0))
     diag.add("/aocs/controller/torque_limit_nm", "every torque limit must be > 0");
   positive(diag, "/aocs/engine/thrust_n", a.thrust_n);

@@ -104,8 +104,9 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
   // the AOCS timelines
   d.aocs = AocsState{};
   d.aocs.noise = DrawEngine(sc.aocs.noise_seed);
-  // (in host-driven mode the host flies the upper stage: its AOCS timeline is not run)
-  if (sc.aocs.enabled && !m.options.host_driven) {
+  // (in host-driven mode too: the AOCS commands the prescribed stage, and the host applies
+  // its torque and thrust to its own model of the stage)
+  if (sc.aocs.enabled) {
     for (size_t i = 0; i < sc.aocs.attitude.size(); ++i)
       schedule_action(d, sc.aocs.attitude[i].t_s, ActionKind::kAttitudeCommand, 0,
                       static_cast<int>(i));
@@ -124,7 +125,11 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
   check_state(m, d, 0.0);
   run_due_actions(m, d, w);
   finish_separations(m, d, w);
+  // the AOCS's first tick (t = 0)
+  if (m.options.brute_force) update_stack_state(d);
+  aocs_tick(m, d);
   d.host = HostSegment{};
+  d.host_reaction = HostReaction{};
   d.host.s0 = d.host.s1 = body_state_eci(d, 0);
 }
 

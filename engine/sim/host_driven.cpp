@@ -20,6 +20,8 @@ void prescribe_upper_stage(const SimModel& m, SimData& d, OdeWorld& w, double t_
   if (t_s < d.t_s)
     throw std::invalid_argument("t_s = " + event_number(t_s, 12) +
                                 " s is before the current time " + event_number(d.t_s, 12) + " s");
+  d.host_reaction = HostReaction{};
+  d.host_reaction.t0_s = d.t_s;
   HostSegment& h = d.host;
   h.t0_s = d.t_s;
   h.s0 = body_state_eci(d, 0);
@@ -32,6 +34,8 @@ void prescribe_upper_stage(const SimModel& m, SimData& d, OdeWorld& w, double t_
     h.s0 = h.s1;
     h.theta_rad.setZero();
     check_state(m, d, d.t_s);
+    // on a tick, the AOCS senses the stage where it now is
+    aocs_tick(m, d);
     return;
   }
   const Eigen::AngleAxisd aa(h.s0.quat_body_to_eci.conjugate() * h.s1.quat_body_to_eci);
@@ -86,6 +90,38 @@ void set_upper_stage_from_host(SimData& d, OdeWorld& w, const RigidState& gs) {
   Group& g = d.groups[0];
   g.state = gs;
   if (g.ode_body != kNoOde) w.set_body_state(g.ode_body, gs);
+}
+
+void record_host_reaction(SimData& d, const OdeWorld& w, double t0_s, double t1_s) {
+  const double h = t1_s - t0_s;
+  HostReaction& r = d.host_reaction;
+  const Group& us = d.groups[0];
+  r.drag_impulse_ns += h * us.drag_eci_n;
+  Vec3 f = Vec3::Zero(), tq = Vec3::Zero();  // tq about the upper composite's CoG
+  if (us.ode_body != kNoOde) {
+    // the rails (slider joints) act on the upper stage as their first body: force, torque
+    // about its CoG. A payload on its fixed joint is held rigidly: a host counts it in its
+    // model of the composite (its joint's load is internal to it, and fed back with a step's
+    // delay it would make the host's stage unstable: a payload's inertia about the stage's
+    // CoG is comparable to the stage's)
+    for (size_t b = 1; b < d.payloads.size(); ++b) {
+      const PayloadRuntime& pr = d.payloads[b];
+      if (pr.slider == kNoOde) continue;
+      const JointFeedback fb = w.feedback(pr.slider);
+      f += fb.force1_n;
+      tq += fb.torque1_nm;
+    }
+    f += us.kick_force_eci_n;
+    tq += us.kick_torque_eci_nm;
+  }
+  // about the upper stage's own CoG (at the step start, where the loads were applied)
+  const Vec3 cog_us = body_state_relative(d, 0).pos_m;
+  tq += (us.state.pos_m - cog_us).cross(f);
+  r.impulse_ns += h * f;
+  r.angular_impulse_nms += h * tq;
+  r.last_dt_s = h;
+  r.last_force_n = f;
+  r.last_torque_nm = tq;
 }
 
 void prepare_kinematic_stage(SimData& d, OdeWorld& w, double t0_s, double t1_s,

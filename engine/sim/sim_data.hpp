@@ -94,6 +94,10 @@ struct Group {
   Vec3 ode_spin_eci = Vec3::Zero();
   /// Aerodynamic drag held over the step, ECI, N.
   Vec3 drag_eci_n = Vec3::Zero();
+  /// The separation springs' forces on the group this ODE step, ECI, N, and their torque
+  /// about its CoG, ECI, N m.
+  Vec3 kick_force_eci_n = Vec3::Zero();
+  Vec3 kick_torque_eci_nm = Vec3::Zero();
 };
 
 /// A body's place: its group and its frame in the group's frame, and its own mass.
@@ -181,6 +185,21 @@ struct HostSegment {
   Vec3 theta_rad = Vec3::Zero();
 };
 
+/// Host-driven mode: what MAST computed for the prescribed upper composite over the steps since
+/// the last prescription (from t0_s on), for the host to apply to its own model of it: the
+/// reaction of the released payloads' springs and rails (the recoil), and the drag. ECI axes; angular
+/// impulses about the upper stage's own CoG.
+struct HostReaction {
+  double t0_s = 0.0;
+  Vec3 impulse_ns = Vec3::Zero();
+  Vec3 angular_impulse_nms = Vec3::Zero();
+  Vec3 drag_impulse_ns = Vec3::Zero();
+  /// The last step's: duration, mean force and torque of the reaction.
+  double last_dt_s = 0.0;
+  Vec3 last_force_n = Vec3::Zero();
+  Vec3 last_torque_nm = Vec3::Zero();
+};
+
 /// What a fly-by refinement needs to re-simulate the last step: its start time, whether ODE
 /// stepped, the groups' states at its start and the loads they were held under.
 struct StepRecord {
@@ -213,6 +232,7 @@ struct SimData {
   AocsState aocs;
   ClearanceMonitor clearance;
   HostSegment host;
+  HostReaction host_reaction;
   /// Host loads for the next step, per body as given, and per group (torque in ECI about the
   /// CoG) for the step in progress.
   std::vector<ExternalLoads> host_loads;

@@ -25,6 +25,27 @@ const std::shared_ptr<const Scenario>& checked(const std::shared_ptr<const Scena
   return sc;
 }
 
+// a body's state at t within a step [t0, t1] from its states at both ends: cubic Hermite in
+// position through both velocities (its derivative for the velocity), the attitude turned at
+// a constant rate from one end to the other (slerp), the rate linear
+BodyStateEci interpolate_state(const BodyStateEci& a, const BodyStateEci& b, double t0, double t1,
+                               double t) {
+  const double h = t1 - t0;
+  if (!(h > 0.0)) return b;
+  const double u = (t - t0) / h, u2 = u * u, u3 = u2 * u;
+  // (h00 + h01 = 1 and d00 + d01 = 0: the start's weights are folded into dp)
+  const double h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+  const double d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
+  BodyStateEci s;
+  // about the start (ECI positions are large: the offset keeps the digits)
+  const Vec3 dp = b.pos_eci_m - a.pos_eci_m;
+  s.pos_eci_m = a.pos_eci_m + ((h10 * h) * a.vel_eci_mps + h01 * dp + (h11 * h) * b.vel_eci_mps);
+  s.vel_eci_mps = d10 * a.vel_eci_mps + (d01 / h) * dp + d11 * b.vel_eci_mps;
+  s.quat_body_to_eci = a.quat_body_to_eci.slerp(u, b.quat_body_to_eci).normalized();
+  s.rate_body_radps = (1.0 - u) * a.rate_body_radps + u * b.rate_body_radps;
+  return s;
+}
+
 }  // namespace
 
 Simulation::Simulation(std::shared_ptr<const Scenario> scenario, SimulationOptions options)
@@ -37,6 +58,7 @@ Simulation::Simulation(std::shared_ptr<const Scenario> scenario, SimulationOptio
 Simulation::~Simulation() = default;
 
 void Simulation::assemble() {
+  ahead_ = false;
   // one ODE world for the Simulation's life (a campaign worker's runs reuse it), emptied here
   if (world_ && !world_busy_)
     world_->clear();
@@ -73,10 +95,12 @@ void Simulation::set_host_driven(bool on) {
 
 void Simulation::prescribe_upper_stage(double t_s, const BodyStateEci& s) {
   if (!options_.host_driven) throw std::logic_error("the simulation is not in host-driven mode");
+  ahead_ = false;
   mast::prescribe_upper_stage(model(), data_, *world_, t_s, s);
 }
 
 void Simulation::step() {
+  ahead_ = false;
   world_busy_ = true;
   const bool sample = mast::step(model(), data_, *world_, scenario_->sim.t_end_s);
   world_busy_ = false;
@@ -84,17 +108,114 @@ void Simulation::step() {
 }
 
 void Simulation::advance_to(double t_s) {
-  double target = std::min(t_s, scenario_->sim.t_end_s);
+  const double t_end = scenario_->sim.t_end_s;
+  double target = std::min(t_s, t_end);
   if (options_.host_driven) target = std::min(target, data_.host.t1_s);
+  if (ahead_ && target <= ahead_t_s_) return;
+  // within the run's step already taken (an ODE step ahead): interpolated again
+  if (ahead_ && !ahead_direct_ && target < data_.t_s) {
+    present_within_step(target);
+    return;
+  }
+  ahead_ = false;
+  // host-driven: the host's prescribed motion cuts the steps anyway
+  const double limit = options_.host_driven ? target : t_end;
   while (data_.t_s < target && !data_.stopped) {
+    // the run's own step, unless it would end beyond the target: then a look ahead
+    if (!options_.host_driven && next_stop_time(model(), data_, *world_, limit) > target) {
+      if (world_->body_count() == 0) {
+        look_ahead_to(target);
+        return;
+      }
+      // in ODE: the run's own step is taken (an ODE step over a sliver would turn its joints'
+      // position correction into a spurious impulse, and ODE's state cannot be put back bit
+      // for bit), and the state at the target interpolated within it
+      ahead_from_.resize(static_cast<size_t>(body_count()));
+      for (int i = 0; i < body_count(); ++i)
+        ahead_from_[static_cast<size_t>(i)] = mast::body_state_eci(data_, i);
+      ahead_from_t_s_ = data_.t_s;
+      world_busy_ = true;
+      const bool sample = mast::step(model(), data_, *world_, limit);
+      world_busy_ = false;
+      if (sample && sampler_) sampler_(*this);
+      if (data_.t_s > target) {
+        present_within_step(target);
+        return;
+      }
+    } else {
+      world_busy_ = true;
+      const bool sample = mast::step(model(), data_, *world_, limit);
+      world_busy_ = false;
+      if (sample && sampler_) sampler_(*this);
+    }
+  }
+}
+
+void Simulation::present_within_step(double t_s) {
+  const int n = body_count();
+  ahead_states_.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    ahead_states_[static_cast<size_t>(i)] =
+        interpolate_state(ahead_from_[static_cast<size_t>(i)], mast::body_state_eci(data_, i),
+                          ahead_from_t_s_, data_.t_s, t_s);
+  ahead_direct_ = false;
+  ahead_ = true;
+  ahead_t_s_ = t_s;
+}
+
+void Simulation::look_ahead_to(double t_s) {
+  // the logs and the clearance monitor are not needed to move the bodies: they are not copied
+  // (held aside while data_ is copied into scratch_, whose buffers are reused)
+  struct Aside {
+    SimData& d;
+    std::vector<Event> events;
+    std::vector<SeparationResult> separations;
+    std::vector<JointLoadSample> joint_loads;
+    ClearanceMonitor clearance;
+    explicit Aside(SimData& data) : d(data) {
+      events.swap(d.events);
+      separations.swap(d.separation_results);
+      joint_loads.swap(d.joint_loads);
+      std::swap(clearance, d.clearance);
+    }
+    ~Aside() {
+      events.swap(d.events);
+      separations.swap(d.separation_results);
+      joint_loads.swap(d.joint_loads);
+      std::swap(clearance, d.clearance);
+    }
+  };
+  {
+    Aside aside(data_);
+    scratch_ = data_;
+  }
+  // no body in ODE (the caller's condition): the scratch integrates to t_s itself (RK4)
+  look_ahead(model(), scratch_, *world_, t_s);
+  check_state(model(), scratch_, t_s);
+  const int n = body_count();
+  ahead_states_.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) ahead_states_[static_cast<size_t>(i)] = mast::body_state_eci(scratch_, i);
+  ahead_direct_ = true;
+  ahead_ = true;
+  ahead_t_s_ = t_s;
+}
+
+void Simulation::commit_look_ahead() {
+  if (!ahead_) return;
+  const double t = ahead_t_s_;
+  ahead_ = false;
+  // an ODE step ahead: the command acts where the run is, at that step's end
+  if (!ahead_direct_) return;
+  while (data_.t_s < t && !data_.stopped) {
     world_busy_ = true;
-    const bool sample = mast::step(model(), data_, *world_, target);
+    const bool sample = mast::step(model(), data_, *world_, t);
     world_busy_ = false;
     if (sample && sampler_) sampler_(*this);
   }
 }
 
 bool Simulation::command_separation(int body) {
+  commit_look_ahead();
   world_busy_ = true;
   const bool done = mast::command_separation(model(), data_, *world_, body);
   world_busy_ = false;
@@ -112,9 +233,11 @@ void Simulation::restore(const SimData& saved) {
   if (saved.bodies.size() != data_.bodies.size())
     throw std::logic_error("the saved state is of another scenario");
   data_ = saved;
+  ahead_ = false;
 }
 
 void Simulation::add_host_load(int b, const Vec3& force_eci_n, const Vec3& torque_body_nm) {
+  commit_look_ahead();
   data_.host_loads[b].force_eci_n += force_eci_n;
   data_.host_loads[b].torque_body_nm += torque_body_nm;
 }
@@ -141,15 +264,26 @@ bool Simulation::body_in_ode(int i) const {
 }
 
 BodyStateEci Simulation::body_state_eci(int i) const {
+  if (ahead_) return ahead_states_[static_cast<size_t>(i)];
   return mast::body_state_eci(data_, i);
 }
 
 RigidState Simulation::body_state_relative(int i) const {
-  return mast::body_state_relative(data_, i);
+  return mast::body_state_relative(bodies_data(), i);
 }
 
 Vec3 Simulation::body_point_eci(int i, const Vec3& point_body_m) const {
-  return mast::body_point_eci(data_, i, point_body_m);
+  return mast::body_point_eci(bodies_data(), i, point_body_m);
+}
+
+Vec3 Simulation::thrust_from_now_eci_n() const {
+  const AocsState& a = data_.aocs;
+  const AocsSpec& spec = scenario_->aocs;
+  if (!spec.enabled || a.burn < 0) return Vec3::Zero();
+  const OrbitCommand& cmd = spec.orbit[static_cast<size_t>(a.burn)];
+  if (cmd.mode == OrbitMode::kBoost)
+    return spec.thrust_n * (data_.groups[0].state.quat_body_to_eci * spec.engine_axis_body);
+  return spec.thrust_n * a.burn_dir_eci;
 }
 
 Momentum Simulation::total_momentum() const {

@@ -19,6 +19,7 @@
 #include "sim/events.hpp"
 #include "sim/sim_data.hpp"
 #include "sim/sim_model.hpp"
+#include "sim/stages.hpp"
 
 namespace mast {
 
@@ -40,7 +41,17 @@ class Simulation {
   const SimulationOptions& options() const { return options_; }
   /// One step of the multi-rate policy (stops exactly on events, outputs and t_end).
   void step();
-  /// Steps until t_s (clamped to t_end), landing exactly on it.
+  /// Advances to t_s (clamped to t_end). The run takes its own steps (those of advance_to(t_end)
+  /// in one call) up to the last one ending at or before t_s; a t_s between two of them is
+  /// looked ahead to: time_s() and body_state_eci() then give the state at t_s, and the run
+  /// goes on from its own steps, so the results do not depend on how a run is cut into calls
+  /// (bit for bit). With no body in ODE the look ahead integrates a scratch copy to t_s (the
+  /// records are those of the run's last step); with bodies in ODE the run's own step across
+  /// t_s is taken and the states interpolated within it (cubic Hermite, slerp; the records
+  /// then include that step, at most 1.5 separation_dt_s ahead). A command or a host load at
+  /// such a time acts at t_s (out of ODE: the step to t_s is taken for real first, and the run
+  /// then depends on it, as physics says) or at the end of the ODE step taken ahead.
+  /// Host-driven mode steps to t_s (its prescribed motion is cut there anyway).
   void advance_to(double t_s);
   /// Commands an attached payload's separation now (instead of at its scheduled time): it is
   /// released with its actuators at once. Returns false if it is not attached (composite or
@@ -73,10 +84,20 @@ class Simulation {
   void prescribe_upper_stage(double t_s, const BodyStateEci& s);
   /// The time up to which the upper stage's motion is prescribed (host-driven mode).
   double prescribed_until_s() const { return data_.host.t1_s; }
+  /// Host-driven mode: the reaction of the payloads' joints and springs on the upper stage and
+  /// the drag on the upper composite over the steps since the last prescription.
+  const HostReaction& host_reaction() const { return data_.host_reaction; }
+  /// The thrust of the burn in progress as it acts from now (the upper stage's attitude now
+  /// for a boost), ECI, N; zero outside a burn. The end of the burn in progress, s (or -1).
+  Vec3 thrust_from_now_eci_n() const;
+  double burn_end_s() const { return data_.aocs.burn >= 0 ? data_.aocs.burn_end_s : -1.0; }
+  /// The AOCS's next tick after now (+inf while none is due: no AOCS, or coast with no torque).
+  double next_aocs_tick_s() const { return aocs_next_tick_s(model(), data_); }
 
-  double time_s() const { return data_.t_s; }
+  /// The time: of the run's data, or the looked-ahead time (advance_to).
+  double time_s() const { return ahead_ ? ahead_t_s_ : data_.t_s; }
   /// At the end time, or stopped by a collision.
-  bool finished() const { return data_.t_s >= scenario_->sim.t_end_s || data_.stopped; }
+  bool finished() const { return time_s() >= scenario_->sim.t_end_s || data_.stopped; }
   /// True when a geometric collision stopped the run.
   bool stopped_by_collision() const { return data_.stopped; }
   std::int64_t steps_taken() const { return data_.steps; }
@@ -135,6 +156,9 @@ class Simulation {
   /// present one must have no body in ODE (a coast, free flight), else std::logic_error.
   void restore(const SimData& saved);
 
+  /// True while the body queries give a looked-ahead state (advance_to between two steps).
+  bool looking_ahead() const { return ahead_; }
+
   /// Whether to record joint loads (default true; a campaign switches them off).
   void set_record_joint_loads(bool on) { options_.record_joint_loads = on; }
 
@@ -145,6 +169,15 @@ class Simulation {
  private:
   SimModel model() const { return {*scenario_, options_}; }
   void assemble();
+  // the state at t_s (between the run's step ends) on scratch_, the run's data untouched
+  void look_ahead_to(double t_s);
+  // the state at t_s within the step just taken (from ahead_from_), interpolated
+  void present_within_step(double t_s);
+  // a command at a looked-ahead time: the step to it taken for real first
+  void commit_look_ahead();
+  // the data body_state_relative and body_point_eci read (the scratch of a look ahead that
+  // integrated to its time)
+  const SimData& bodies_data() const { return ahead_ && ahead_direct_ ? scratch_ : data_; }
 
   std::shared_ptr<const Scenario> scenario_;
   SimulationOptions options_;
@@ -153,6 +186,14 @@ class Simulation {
   // anything and the next assembly starts a new one instead of clearing it
   bool world_busy_ = false;
   SimData data_;
+  // advance_to between two step ends: the looked-ahead time and data (bodies only; no logs)
+  bool ahead_ = false, ahead_direct_ = false;
+  double ahead_t_s_ = 0.0;
+  SimData scratch_;
+  std::vector<BodyStateEci> ahead_states_;
+  // in ODE: the bodies' states at the start of the step taken ahead
+  std::vector<BodyStateEci> ahead_from_;
+  double ahead_from_t_s_ = 0.0;
   std::function<void(const Simulation&)> sampler_;
 };
 

@@ -16,7 +16,10 @@ namespace {
 
 void add_force_at(OdeWorld& w, Group& g, const Vec3& f, const Vec3& p) {
   w.add_force_at(g.ode_body, f, p);
-  g.ode_torque_eci += (p - g.state.pos_m).cross(f);
+  const Vec3 tq = (p - g.state.pos_m).cross(f);
+  g.ode_torque_eci += tq;
+  g.kick_force_eci_n += f;
+  g.kick_torque_eci_nm += tq;
 }
 
 }  // namespace

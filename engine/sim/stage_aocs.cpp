@@ -1,5 +1,11 @@
-// The AOCS stage: the upper stage's attitude control torque and orbit thrust, computed from
-// the sensed state at the step start and held over the step (zero-order hold).
+// The AOCS stage: the upper stage's attitude controller is a discrete controller on its own
+// clock (flight software at a fixed rate, /aocs/controller/rate_hz): at each tick k / rate_hz
+// it senses, computes its torque and holds it until the next tick (zero-order hold). The
+// schedule stops the steps on the ticks, so the torque does not depend on how a run is cut
+// into steps (outputs, events, a host). The thrust of a burn acts along the body-fixed engine
+// axis (boost) or a fixed ECI direction (delta-v) from the step start.
+
+#include <cmath>
 
 #include "sim/aocs.hpp"
 #include "sim/body_state.hpp"
@@ -32,16 +38,49 @@ SensedState sense(const SimModel& m, SimData& d) {
 
 }  // namespace
 
-void aocs_loads(const SimModel& m, SimData& d, double hold_s) {
-  // torque and thrust held over the coming step (zero-order hold)
+namespace {
+
+// tick k of the controller's clock, s
+double tick_time_s(const AocsSpec& a, double k) { return k / a.rate_hz; }
+
+// the tick t_s is on (within 1e-9 of a period: a time reached another way, e.g. an output time
+// 3 * 0.1, is the tick 3 / 10), or -1
+double tick_at(const AocsSpec& a, double t_s) {
+  const double k = std::nearbyint(t_s * a.rate_hz);
+  return std::abs(tick_time_s(a, k) - t_s) <= 1e-9 / a.rate_hz ? k : -1.0;
+}
+
+}  // namespace
+
+double aocs_next_tick_s(const SimModel& m, const SimData& d) {
+  const AocsSpec& a = m.scenario.aocs;
+  // the torque changes only on ticks: none needed while it is zero and the mode is coast
+  if (!a.enabled ||
+      (d.aocs.attitude_cmd.mode == AttitudeMode::kCoast && d.aocs.torque_body_nm.isZero(0.0)))
+    return INFINITY;
+  double k = std::floor(d.t_s * a.rate_hz) + 1.0;
+  if (tick_time_s(a, k) - d.t_s <= 1e-9 / a.rate_hz) k += 1.0;
+  return tick_time_s(a, k);
+}
+
+void aocs_tick(const SimModel& m, SimData& d) {
+  const AocsSpec& spec = m.scenario.aocs;
+  if (!spec.enabled || tick_at(spec, d.t_s) < 0.0) return;
+  // sense, the control law, and the torque held until the next tick (the error is predicted to
+  // the middle of the hold)
+  AocsState& a = d.aocs;
+  a.torque_body_nm = a.attitude_cmd.mode == AttitudeMode::kCoast
+                         ? Vec3::Zero()
+                         : attitude_torque_nm(spec, a.attitude_cmd, sense(m, d),
+                                              control_inertial(m, d).inertia_kgm2,
+                                              1.0 / spec.rate_hz);
+}
+
+void aocs_loads(const SimModel& m, SimData& d) {
   const AocsSpec& spec = m.scenario.aocs;
   if (!spec.enabled) return;
   AocsState& a = d.aocs;
   const RigidState& us = control_state(m, d);
-  a.torque_body_nm = a.attitude_cmd.mode == AttitudeMode::kCoast
-                         ? Vec3::Zero()
-                         : attitude_torque_nm(spec, a.attitude_cmd, sense(m, d),
-                                              control_inertial(m, d).inertia_kgm2, hold_s);
   a.thrust_eci_n.setZero();
   if (a.burn < 0) return;
   const OrbitCommand& cmd = spec.orbit[static_cast<size_t>(a.burn)];

@@ -52,6 +52,8 @@ void ode_begin_step(SimData& d) {
     if (g.ode_body == kNoOde) continue;
     g.ode_spin_eci = spin_angular_momentum_eci(g.state, g.inertial.inertia_kgm2);
     g.ode_torque_eci.setZero();
+    g.kick_force_eci_n.setZero();
+    g.kick_torque_eci_nm.setZero();
   }
 }
 

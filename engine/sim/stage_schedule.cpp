@@ -11,6 +11,8 @@ double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, do
   const SimulationSpec& sim = m.scenario.sim;
   double t1 = std::min(t_limit, sim.t_end_s);
   if (!d.actions.empty()) t1 = std::min(t1, d.actions.begin()->t_s);
+  // the AOCS's ticks (its torque changes there)
+  t1 = std::min(t1, aocs_next_tick_s(m, d));
   t1 = std::min(t1, static_cast<double>(d.next_output_index) * sim.output_dt_s);
   if (w.body_count() > 0 || m.options.brute_force) {
     // fine steps of separation_dt_s (brute force: brute_force_dt_s throughout); near a stop,

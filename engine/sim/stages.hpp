@@ -3,7 +3,7 @@
 // model (const) and the run's data, in a file of its own:
 //
 //   stage_schedule.cpp     where the step ends: actions, outputs, t_end, the step policy
-//   stage_aocs.cpp         the AOCS's torque and thrust held over the step (zero-order hold)
+//   stage_aocs.cpp         the AOCS on its own clock: torque on ticks (zero-order hold), thrust
 //   stage_forces.cpp       drag, host loads; the held loads and gravity onto the ODE bodies
 //   stage_actuators.cpp    the separation springs' kicks
 //   stage_ode.cpp          one ODE step of the constrained bodies; joint loads
@@ -31,9 +31,16 @@ double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, do
 bool output_due(const SimModel& m, SimData& d);
 
 // --- AOCS --------------------------------------------------------------------------------
-/// The AOCS's torque and thrust over the coming step of hold_s seconds, from the sensed
-/// state at its start.
-void aocs_loads(const SimModel& m, SimData& d, double hold_s);
+/// At a tick of the AOCS's clock (k / rate_hz; else nothing): the torque from the state sensed
+/// now, held until the next tick. Called when a step (or the assembly) ends on the tick, after
+/// its actions and hand-overs, so that the command for the coming hold is known now.
+void aocs_tick(const SimModel& m, SimData& d);
+/// The AOCS's thrust over the coming step (the burn in progress, from the state at its start);
+/// the torque is the one held since the last tick.
+void aocs_loads(const SimModel& m, SimData& d);
+/// The AOCS's next tick after now, where a step must end (+inf while no tick is needed: no
+/// AOCS, or the coast mode with its torque zero).
+double aocs_next_tick_s(const SimModel& m, const SimData& d);
 /// After the step over [t0_s, t1_s]: the velocity change of the burn in progress.
 void aocs_after_step(const SimModel& m, SimData& d, double t0_s, double t1_s);
 

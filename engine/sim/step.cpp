@@ -24,7 +24,7 @@ bool step(const SimModel& m, SimData& d, OdeWorld& w, double t_limit) {
   const double t1 = next_stop_time(m, d, w, t_limit);
   if (m.options.brute_force) update_stack_state(d);
   // the loads held over the step, from the state at its start (before the reference moves on)
-  aocs_loads(m, d, t1 - t0);
+  aocs_loads(m, d);
   drag_loads(m, d, t0);
   record_step_start(m, d, w, t0);
   d.ref.advance_to(t1);
@@ -40,7 +40,10 @@ bool step(const SimModel& m, SimData& d, OdeWorld& w, double t_limit) {
   }
   free_flight(m, d, t0, t1);
   aocs_after_step(m, d, t0, t1);
-  if (host) set_upper_stage_from_host(d, w, host_t1);
+  if (host) {
+    record_host_reaction(d, w, t0, t1);
+    set_upper_stage_from_host(d, w, host_t1);
+  }
   d.t_s = t1;
   ++d.steps;
   check_state(m, d, t1);
@@ -52,7 +55,21 @@ bool step(const SimModel& m, SimData& d, OdeWorld& w, double t_limit) {
   finish_separations(m, d, w);
   update_clearance(m, d);
   rectify_if_needed(m, d, w);
+  // the AOCS's tick, when the step ends on one: its command for the coming hold
+  if (m.options.brute_force) update_stack_state(d);
+  aocs_tick(m, d);
   return output_due(m, d) || finished(m, d);
+}
+
+void look_ahead(const SimModel& m, SimData& d, const OdeWorld& w, double t1) {
+  const double t0 = d.t_s;
+  aocs_loads(m, d);
+  drag_loads(m, d, t0);
+  record_step_start(m, d, w, t0);
+  d.ref.advance_to(t1);
+  free_flight(m, d, t0, t1);
+  aocs_after_step(m, d, t0, t1);
+  d.t_s = t1;
 }
 
 }  // namespace mast

@@ -41,9 +41,26 @@ int main(void) {
   memset(tiny, 'x', sizeof tiny);
   CHECK_STATUS(mast_create_from_json("not json", &sim, tiny, sizeof tiny), MAST_INVALID_SCENARIO);
   CHECK(tiny[sizeof tiny - 1] == '\0' && strlen(tiny) == sizeof tiny - 1);
-  /* errbuf NULL and size 0 are fine */
+  /* the size the whole message needed: more than the tiny buffer held */
+  CHECK(mast_errbuf_needed() > sizeof tiny);
+  CHECK_STATUS(mast_create_from_json("not json", &sim, err, sizeof err), MAST_INVALID_SCENARIO);
+  CHECK(mast_errbuf_needed() == strlen(err) + 1);
+  /* errbuf NULL is fine (the size is still known); a non-NULL errbuf of size 0 is refused
+   * before anything is done (the header's rule), and the handle is not touched */
   CHECK_STATUS(mast_create_from_json("not json", &sim, NULL, 0), MAST_INVALID_SCENARIO);
-  CHECK_STATUS(mast_create_from_json("not json", &sim, tiny, 0), MAST_INVALID_SCENARIO);
+  CHECK(mast_errbuf_needed() == strlen(err) + 1);
+  sim = (mast_sim*)&err;
+  CHECK_STATUS(mast_create_from_json("not json", &sim, tiny, 0), MAST_INVALID_ARGUMENT);
+  CHECK(sim == (mast_sim*)&err);
+  CHECK_STATUS(mast_create_from_file(DEMO_SCENARIO, &sim, tiny, 0), MAST_INVALID_ARGUMENT);
+  CHECK_STATUS(mast_mc_run_file(DEMO_SCENARIO, NULL, NULL, tiny, 0), MAST_INVALID_ARGUMENT);
+  CHECK_STATUS(mast_create_from_json("{}", &sim, err, sizeof err), MAST_INVALID_SCENARIO);
+  CHECK(sim == NULL);
+  /* success: "" in errbuf, and the size 1 */
+  CHECK_STATUS(mast_create_from_file(DEMO_SCENARIO, &sim, err, sizeof err), MAST_OK);
+  CHECK(err[0] == '\0' && mast_errbuf_needed() == 1);
+  mast_destroy(sim);
+  sim = NULL;
   /* a missing file */
   CHECK_STATUS(mast_create_from_file(MAST_SOURCE_DIR "/no/such/file.json", &sim, err, sizeof err),
                MAST_INVALID_SCENARIO);
@@ -152,12 +169,19 @@ int main(void) {
 
   /* a numerical failure: an absurd host force makes the free flier run away */
   {
-    int32_t ff = -1, finished = 0;
+    int32_t ff = -1, finished = 0, failed = -1;
     CHECK_STATUS(mast_body_index(sim, "free_flier_along_track", &ff), MAST_OK);
+    CHECK_STATUS(mast_failed(sim, &failed), MAST_OK);
+    CHECK(failed == 0);
+    CHECK_STATUS(mast_failed(sim, NULL), MAST_INVALID_ARGUMENT);
+    CHECK_STATUS(mast_failed(NULL, &failed), MAST_INVALID_ARGUMENT);
     CHECK_STATUS(mast_apply_host_force(sim, ff, big, NULL), MAST_OK);
     CHECK_STATUS(mast_step(sim, 1), MAST_NUMERICAL_FAILURE);
     CHECK(strlen(mast_errmsg(sim)) > 0);
     printf("numerical failure: %s\n", mast_errmsg(sim));
+    /* the loop's condition can see it: failed, not finished */
+    CHECK_STATUS(mast_failed(sim, &failed), MAST_OK);
+    CHECK(failed == 1);
     /* failed until reset: advancing and commanding are refused, queries still answer */
     CHECK_STATUS(mast_step(sim, 1), MAST_FAILED_STATE);
     CHECK(strstr(mast_errmsg(sim), "mast_reset") != NULL);
@@ -167,8 +191,14 @@ int main(void) {
     CHECK_STATUS(mast_time(sim, &d), MAST_OK);
     CHECK_STATUS(mast_finished(sim, &finished), MAST_OK);
     CHECK_STATUS(mast_body_state(sim, ff, &s), MAST_OK);
+    CHECK(finished == 0);
+    /* the message is that of this thread's last call on the handle: a successful query's "" */
+    CHECK_STATUS(mast_failed(sim, &failed), MAST_OK);
+    CHECK(failed == 1 && mast_errmsg(sim)[0] == '\0');
     /* reset clears it */
     CHECK_STATUS(mast_reset(sim), MAST_OK);
+    CHECK_STATUS(mast_failed(sim, &failed), MAST_OK);
+    CHECK(failed == 0);
     CHECK_STATUS(mast_advance_to(sim, 100.0), MAST_OK);
     CHECK_STATUS(mast_time(sim, &d), MAST_OK);
     CHECK(d == 100.0);
@@ -209,6 +239,7 @@ int main(void) {
   /* every status has a name; unknown values too */
   CHECK(strcmp(mast_status_name(MAST_FAILED_STATE), "MAST_FAILED_STATE") == 0);
   CHECK(strcmp(mast_status_name((mast_status)99), "MAST_UNKNOWN") == 0);
+  CHECK(strcmp(mast_status_name(MAST_HOST_STATE_NEEDED), "MAST_HOST_STATE_NEEDED") == 0);
 
   mast_destroy(sim);
   return c_test_done("errors_test");

@@ -49,10 +49,14 @@ int main(void) {
   REQUIRE(host != NULL);
   CHECK_STATUS(mast_host_driven(host, &on, &until), MAST_OK);
   CHECK(on == 1 && until == 0.0);
-  /* nothing prescribed yet: stepping does not move, advancing is out of range */
-  CHECK_STATUS(mast_step(host, 1), MAST_OK);
+  /* nothing prescribed yet: stepping does not move and says why (a distinct status, so that
+   * `while (!finished) mast_step(sim, 1)` ends), advancing is out of range */
+  CHECK_STATUS(mast_step(host, 1), MAST_HOST_STATE_NEEDED);
+  CHECK(strstr(mast_errmsg(host), "mast_set_upper_stage_state") != NULL);
+  CHECK_STATUS(mast_step(host, 0), MAST_OK);
   CHECK_STATUS(mast_time(host, &t), MAST_OK);
   CHECK(t == 0.0);
+  CHECK_STATUS(mast_advance_to(host, 0.0), MAST_OK);
   CHECK_STATUS(mast_advance_to(host, 1.0), MAST_OUT_OF_RANGE);
   for (k = 0; k < steps; ++k) {
     CHECK_STATUS(mast_set_upper_stage_state(host, times[k], &us_states[k]), MAST_OK);
@@ -66,6 +70,10 @@ int main(void) {
     }
   }
   printf("host-driven vs normal, payloads: %.3g m, %.3g m/s\n", worst_pos, worst_vel);
+  /* at the end time: finished, and mast_step is a harmless MAST_OK */
+  CHECK_STATUS(mast_finished(host, &finished), MAST_OK);
+  CHECK(finished == 1);
+  CHECK_STATUS(mast_step(host, 1), MAST_OK);
   /* the engine test's bound: 3 ulps of the orbit radius per 2 ms step, over the run */
   CHECK(worst_vel < 2e-6);
   CHECK(worst_pos < 1e-4);

@@ -83,13 +83,38 @@ int main(void) {
   REQUIRE(sim != NULL);
   CHECK_STATUS(mast_advance_to(sim, 1e-15), MAST_OK);
   CHECK_STATUS(mast_reset(sim), MAST_OK);
-  CHECK_STATUS(mast_advance_to(sim, 1e-200), MAST_NUMERICAL_FAILURE);
-  printf("tiny step: %s\n", mast_errmsg(sim));
-  CHECK(strstr(mast_errmsg(sim), "an ODE step of 1e-200 s, shorter than 1e-100 s") != NULL);
+  /* since 0.3.0 a time inside the run's own ODE step is interpolated within that step (no ODE
+   * step of 1e-200 s is taken): the state there, and the run goes on as it would */
+  CHECK_STATUS(mast_advance_to(sim, 1e-200), MAST_OK);
+  {
+    double t = 0.0;
+    CHECK_STATUS(mast_time(sim, &t), MAST_OK);
+    CHECK(t == 1e-200);
+  }
   CHECK_STATUS(mast_reset(sim), MAST_OK);
   CHECK_STATUS(mast_advance_to(sim, 61.0), MAST_OK);
   mast_destroy(sim);
   sim = NULL;
+  /* a host-driven host that prescribes the stage 1e-200 s ahead does make ODE step that far:
+   * a numerical failure naming the step, not an abort inside dWorldStep */
+  {
+    struct mast_create_options co;
+    struct mast_body_state us;
+    memset(&co, 0, sizeof co);
+    co.struct_size = (uint32_t)sizeof co;
+    co.flags = MAST_CREATE_HOST_DRIVEN;
+    CHECK_STATUS(mast_create_from_file_ex(MAST_SOURCE_DIR "/scenarios/single_separation.json", &co,
+                                          &sim, err, sizeof err),
+                 MAST_OK);
+    REQUIRE(sim != NULL);
+    CHECK_STATUS(mast_body_state(sim, 0, &us), MAST_OK);
+    CHECK_STATUS(mast_set_upper_stage_state(sim, 1e-200, &us), MAST_OK);
+    CHECK_STATUS(mast_advance_to(sim, 1e-200), MAST_NUMERICAL_FAILURE);
+    printf("tiny step: %s\n", mast_errmsg(sim));
+    CHECK(strstr(mast_errmsg(sim), "an ODE step of 1e-200 s, shorter than 1e-100 s") != NULL);
+    mast_destroy(sim);
+    sim = NULL;
+  }
 
   /* a campaign on worker threads whose mass sigma is 1e300: the draws (~4e299 kg) bypassed
    * the loader's 1e9 kg and killed a worker; now failed runs, and the campaign goes on */

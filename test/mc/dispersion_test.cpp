@@ -321,12 +321,12 @@ TEST_CASE("dispersions: initial attitude and rates reach the simulation") {
 }
 
 TEST_CASE("dispersions: AOCS gains reach the simulation's controller") {
-  // the controller's torque over the first step, from the live simulation, equals the control
-  // law with the drawn gains (and not with the nominal ones)
+  // the controller's torque of its first tick (t = 0, held for 1 / rate_hz), from the live
+  // simulation, equals the control law with the drawn gains (and not with the nominal ones)
   auto first_torque = [](const Simulation& s, const AocsSpec& aocs, const BodyStateEci& st) {
     const SensedState sensed{st.quat_body_to_eci, st.rate_body_radps, st.pos_eci_m, st.vel_eci_mps};
     return attitude_torque_nm(aocs, aocs.attitude.front(), sensed, s.body_mass(0).inertia_cog_kgm2,
-                              s.time_s());
+                              1.0 / aocs.rate_hz);
   };
   // a scenario without attached payloads: the controlled composite is the upper stage alone
   auto stage_only = [](const std::string& aocs, const std::string& disp) {
@@ -343,7 +343,6 @@ TEST_CASE("dispersions: AOCS gains reach the simulation's controller") {
     const auto d = apply_dispersions(*sc, 5, 1, r);
     Simulation sim(d);
     const BodyStateEci st = sim.body_state_eci(0);
-    sim.step();
     const Vec3 tq = sim.aocs_torque_body_nm();
     const double tau = value_of(r, "upper_stage.aocs_rate_time_constant_s");
     const double lim_z = value_of(r, "upper_stage.aocs_torque_limit_nm.z");
@@ -371,7 +370,6 @@ TEST_CASE("dispersions: AOCS gains reach the simulation's controller") {
     const auto d = apply_dispersions(*sc, 6, 0, r);
     Simulation sim(d);
     const BodyStateEci st = sim.body_state_eci(0);
-    sim.step();
     const Vec3 tq = sim.aocs_torque_body_nm();
     AocsSpec drawn = sc->aocs;
     drawn.natural_frequency_radps = value_of(r, "upper_stage.aocs_natural_frequency_radps");

@@ -63,7 +63,10 @@ TEST_CASE("brute force: a fixed 1 ms step, every payload on its joint from t = 0
   }
   CHECK(brute.body_in_ode(0));
   brute.advance_to(5.0);
-  CHECK(brute.steps_taken() == 5000);
+  // the 1 ms steps add up to 5 s within rounding: the last one ends at 5 s or a hair beyond
+  // (then 5 s is looked ahead to from the 4999th)
+  CHECK(std::llabs(brute.steps_taken() - 5000) <= 1);
+  CHECK(brute.time_s() == 5.0);
   CHECK(brute.joint_loads().empty());  // none before a window starts
   brute.run_to_end();
   CHECK(brute.steps_taken() == std::llround(sc->sim.t_end_s / 1e-3));

@@ -334,13 +334,15 @@ TEST_CASE("simultaneous and sequential separations from one upper stage") {
 
 TEST_CASE("jointed on a spinning stage: rigid relative velocity, whatever the stops") {
   // regression: a sliver of an ODE step before a stop once let the joint's error correction
-  // inject 0.5 m/s of relative velocity; advance_to lands on arbitrary times
+  // inject 0.5 m/s of relative velocity; advance_to lands on arbitrary times (since 0.3.0 it
+  // takes no sliver: a time inside an ODE step is interpolated within the run's own step, so
+  // the last time stays clear of the release at 5 s, which the step across it would reach)
   auto sc = two_body_scenario(GravityModel::kJ3);
   sc->upper_stage.initial_rate_body_radps = Vec3(5, 0.1, 0.2) * kDegToRad;
   sc->payloads[0].attachment->point_us_m = Vec3(0.4, -0.2, 1.0);
   Simulation sim(sc);
   double worst = 0.0;
-  for (double t : {4.1, 4.3333333, 4.5, 4.77777, 4.9999999}) {
+  for (double t : {4.1, 4.3333333, 4.5, 4.77777, 4.9984}) {
     sim.advance_to(t);
     REQUIRE(sim.payload_phase(1) == PayloadPhase::kJointed);
     const BodyStateEci us = sim.body_state_eci(0), pl = sim.body_state_eci(1);

@@ -222,9 +222,9 @@ TEST_CASE("steps land exactly on event and output times; advance_to lands on any
   for (size_t i = 0; i < samples.size(); ++i)
     CHECK(samples[i] == doctest::Approx(2.5 * static_cast<double>(i)).epsilon(1e-15));
   CHECK(sim.events()[0].t_s == 33.3333);
-  // 100 coast steps + 20 outputs off the 1 s grid (2.5, 7.5, ...) + the separation + the
-  // advance_to stop
-  CHECK(sim.steps_taken() == 122);
+  // 100 coast steps + 20 outputs off the 1 s grid (2.5, 7.5, ...) + the separation (the
+  // advance_to(17.123) is looked ahead to: no step of the run ends there)
+  CHECK(sim.steps_taken() == 121);
 }
 
 TEST_CASE("a run depends only on its scenario: reset reproduces it bit for bit") {
