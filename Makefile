@@ -14,7 +14,7 @@ DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev
 # what `make test-browser` needs on top (headless Chromium opens the reports)
 BROWSER_PKGS := chromium python3
 
-.PHONY: all deps configure build test test-asan test-tsan test-browser fuzz run bench bench-quick clean
+.PHONY: all deps configure build test test-asan test-tsan test-browser fuzz run bench bench-quick bench-rideshare clean
 
 all: build
 
@@ -111,6 +111,10 @@ test-browser: build
 # writes bench/results.json
 bench: build
 	$(BUILD_DIR)/mast_bench
+
+# the rideshare of 50 and 150 payloads alone (issue 16); writes build/bench_rideshare.json
+bench-rideshare: build
+	$(BUILD_DIR)/mast_bench --only rideshare --out $(BUILD_DIR)/bench_rideshare.json
 
 # the same without the baseline and with shorter campaigns (~1 min); writes build/bench_quick.json
 bench-quick: build

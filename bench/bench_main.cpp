@@ -23,6 +23,9 @@
 //                            clearance found, wall and CPU time (worst_case_bench.cpp)
 //   campaigns (bench_mpi.cpp)  MPI ranks 1 vs 2, MPI's CPU per run, memory up to 100,000 runs;
 //                            --only campaigns runs these alone
+//   rideshare (rideshare_bench.cpp)  scenarios/rideshare_150.json and its first 50 payloads:
+//                            CPU medians of 6000 s runs, their ratio, the pairs' calendar
+//                            against every pair at every update; --only rideshare alone
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -48,6 +51,7 @@
 #include "mc/campaign.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
+#include "rideshare_bench.hpp"
 #include "worst_case_bench.hpp"
 
 nlohmann::ordered_json mast_bench_campaign_cases(bool quick);
@@ -475,7 +479,8 @@ double load_average() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, baseline = true, worst_only = false, only_campaigns = false;
+  bool quick = false, baseline = true, worst_only = false, only_campaigns = false,
+       only_rideshare = false;
   int worst_runs = 500;
   std::string out = MAST_SOURCE_DIR "/bench/results.json";
   for (int i = 1; i < argc; ++i) {
@@ -494,8 +499,11 @@ int main(int argc, char** argv) {
     } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "campaigns") {
       ++i;
       only_campaigns = true;
+    } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "rideshare") {
+      ++i;
+      only_rideshare = true;
     } else {
-      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--out FILE] | --only campaigns [--quick] [--out FILE]\n");
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--out FILE] | --only campaigns|rideshare [--quick] [--out FILE]\n");
       return 64;
     }
   }
@@ -506,6 +514,19 @@ int main(int argc, char** argv) {
   if (only_campaigns) {
     if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_campaigns.json";
     results["campaigns"] = mast_bench_campaign_cases(quick);
+    results["host"]["load_average_1min_at_end"] = load_average();
+    std::ofstream(out) << results.dump(2) << "\n";
+    std::printf("\nresults in %s\n", out.c_str());
+    return 0;
+  }
+  auto rideshare = [&] {
+    std::printf("\nrideshare (issue 16): CPU per 6000 s run, one core\n");
+    std::fflush(stdout);
+    return in_child([&] { return mast::bench::rideshare_cases(quick ? 3 : 5); });
+  };
+  if (only_rideshare) {
+    if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_rideshare.json";
+    results["rideshare"] = rideshare();
     results["host"]["load_average_1min_at_end"] = load_average();
     std::ofstream(out) << results.dump(2) << "\n";
     std::printf("\nresults in %s\n", out.c_str());
@@ -634,6 +655,7 @@ int main(int argc, char** argv) {
     results["baseline"] = b;
   }
   if (!quick) results["worst_case_vs_mc"] = worst_cases();
+  results["rideshare"] = rideshare();
   std::printf("\ncampaigns (MPI, memory):\n");
   results["campaigns"] = mast_bench_campaign_cases(quick);
   results["cases"] = cases;

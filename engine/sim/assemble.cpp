@@ -1,6 +1,7 @@
 #include "sim/assemble.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/frames.hpp"
 #include "scenario/assembly.hpp"
@@ -100,6 +101,17 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
   }
   d.clearance.reset(std::move(geometry), sc.collision);
   d.clearance.set_broad_phase(!m.options.brute_force);
+  // the longest step between two checks (the coast grid; a fine step near a stop is up to 1.5
+  // of separation_dt_s): the margin of the pairs' calendar
+  // and the gravity gradient's scale, 3 mu / r^3 at the start (it sizes the slacks only)
+  const double r0_m = d.ref.state().pos_m.norm();
+  const double tidal = sc.sim.gravity.model == GravityModel::kNone || !(r0_m > 0.0)
+                           ? 0.0
+                           : 3.0 * sc.sim.gravity.earth.mu_m3ps2 / (r0_m * r0_m * r0_m);
+  d.clearance.set_schedule(m.options.all_pairs_every_update
+                               ? std::numeric_limits<double>::infinity()
+                               : std::max(sc.sim.step.coast_dt_s, 1.5 * sc.sim.step.separation_dt_s),
+                           tidal);
 
   // the AOCS timelines
   d.aocs = AocsState{};

@@ -2,12 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "geometry/distance.hpp"
+#include "sim/swept_contact.hpp"
 
 namespace mast {
 
 namespace {
+
+// raises a flag once, with its first time
+bool raise_flag(PairState& p, CollisionFlag f, double t_s) {
+  if (p.flags & f) return false;
+  p.flags |= f;
+  p.t_flag_s[static_cast<int>(std::log2(static_cast<double>(f)))] = t_s;
+  return true;
+}
 
 // a local minimum of the surface distance below the report distance: kept, and the pair's
 // minimum refined by it
@@ -18,6 +29,13 @@ void track_reapproach(PairState& p, double t, double rel_speed_mps, double limit
     return;
   if (p.reapproaches.size() < kMaxReapproaches) p.reapproaches.push_back(r);
   if (r.distance_m < p.min_surface_m) p.min_surface_m = r.distance_m, p.t_min_surface_s = r.t_s;
+}
+
+// a surface distance of the pair's fly-by encounter (sampled or refined) at t_s
+void note_encounter(PairState& p, double d_m, double t_s) {
+  if (d_m < p.encounter_min_m) p.encounter_min_m = d_m, p.t_encounter_min_s = t_s;
+  if (p.in_flyby && d_m < p.flyby_min_m) p.flyby_min_m = d_m, p.t_flyby_s = t_s;
+  if (d_m < p.min_surface_m) p.min_surface_m = d_m, p.t_min_surface_s = t_s;
 }
 
 }  // namespace
@@ -57,6 +75,11 @@ void ClearanceMonitor::reset(std::vector<BodyGeometry> geometry, const Collision
     }
   safe_step_s_ = std::numeric_limits<double>::infinity();
   narrow_checks_ = 0;
+  swept_tests_ = 0;
+  pair_checks_ = 0;
+  schedule_.reset(n);
+  k_prev_.clear();
+  have_prev_ = false;
 }
 
 double ClearanceMonitor::surface_distance(int a, int b, const BodyKinematics& ka,
@@ -76,86 +99,237 @@ double ClearanceMonitor::surface_distance(int a, int b, const BodyKinematics& ka
 }
 
 std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinematics>& k,
-                                          const FlybyRefiner& refine, const Vec3& ref_pos) {
+                                          const FlybyRefiner& refine, const Vec3& ref_pos,
+                                          bool all_pairs, bool output_time) {
   std::vector<int> touched;
   safe_step_s_ = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < pairs_.size(); ++i) {
-    PairState& p = pairs_[i];
-    const BodyKinematics& ka = k[static_cast<size_t>(p.a)];
-    const BodyKinematics& kb = k[static_cast<size_t>(p.b)];
-    const bool active = p.a == 0 ? kb.free : (ka.free || kb.free);
-    if (!active) continue;
-    if (!p.active) {
-      p.active = true;
-      p.t_active_s = t;
-      p.range_rate_mps = 0.0;
-    }
-    const BodyGeometry& ga = geometry_[static_cast<size_t>(p.a)];
-    const BodyGeometry& gb = geometry_[static_cast<size_t>(p.b)];
-    const Vec3 dr = kb.cog_m - ka.cog_m, dv = kb.vel_mps - ka.vel_mps;
-    const double dc = dr.norm();
-    const double rdot = dc > 0.0 ? dr.dot(dv) / dc : 0.0;
-    const double rdot_prev = p.range_rate_mps;
-    p.cog_distance_m = dc;
-    p.range_rate_mps = rdot;
-    if (dc < p.min_cog_m) p.min_cog_m = dc, p.t_min_cog_s = t;
-
-    // broad phase: the bounding spheres' gap bounds the surface distance from below
-    const double gap = dc - ga.radius_m - gb.radius_m;
-    double d = gap;
-    Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
-    p.surface_exact = false;
-    if (!broad_phase_ || gap < spec_.near_distance_m) {
-      const double exact = surface_distance(p.a, p.b, ka, kb, &pa, &pb);
-      if (std::isfinite(exact)) d = exact, p.surface_exact = true;
-    }
-    p.surface_distance_m = d;
-    if (d < p.min_surface_m) p.min_surface_m = d, p.t_min_surface_s = t;
-    track_reapproach(p, t, dv.norm(), spec_.report_distance_m);
-
-    auto raise = [&](CollisionFlag f) {
-      if (p.flags & f) return false;
-      p.flags |= f;
-      p.t_flag_s[static_cast<int>(std::log2(static_cast<double>(f)))] = t;
-      return true;
-    };
-    if (p.surface_exact && d <= spec_.threshold_m && raise(kFlagGeometry)) {
-      p.contact_point_m = 0.5 * (pa + pb);
-      p.contact_point_eci_m = ref_pos + p.contact_point_m;
-      p.contact_rel_vel_mps = dv;
-      touched.push_back(static_cast<int>(i));
-    }
-    // the sphere checks start a grace period after the pair's first separation
-    if (t - p.t_active_s >= spec_.sphere_grace_period_s) {
-      if (dc < ga.radius_m + gb.radius_m) raise(kFlagConstantSpheres);
-      const double age_a = t - (p.a == 0 || !ka.free ? p.t_active_s : ka.t_free_s);
-      const double age_b = t - (!kb.free ? p.t_active_s : kb.t_free_s);
-      // the growing spheres bound the short term (the paper's first orbit): each grows until
-      // its body is sphere_growth_cap_s old, and the pair is checked while one of the two is
-      // younger than that; past it the re-approaches' exact distances judge the pair
-      const double cap = spec_.sphere_growth_cap_s;
-      if (std::min(age_a, age_b) < cap) {
-        const double grown = ga.radius_m + gb.radius_m +
-                             spec_.sphere_growth_mps * (std::min(age_a, cap) + std::min(age_b, cap));
-        if (dc < grown) raise(kFlagGrowingSpheres);
-      }
-    }
-    // close fly-by: approach then recession below the fly-by distance, nothing else flagged
-    if (rdot_prev < 0.0 && rdot >= 0.0 && dc < spec_.flyby_distance_m &&
-        !(p.flags & (kFlagGeometry | kFlagConstantSpheres | kFlagGrowingSpheres))) {
-      double t_min = t;
-      const double refined = refine ? refine(p.a, p.b, t_min) : d;
-      if (refined < p.flyby_min_m) p.flyby_min_m = refined, p.t_flyby_s = t_min;
-      raise(kFlagFlyby);
-      if (refined < p.min_surface_m) p.min_surface_m = refined, p.t_min_surface_s = t_min;
-    }
-    // conservative advancement: no contact sooner than (distance - threshold) / closing bound
-    const double closing =
-        dv.norm() + ka.rate_eci_radps.norm() * ga.radius_m + kb.rate_eci_radps.norm() * gb.radius_m;
-    if (d > spec_.threshold_m && closing > 0.0)
-      safe_step_s_ = std::min(safe_step_s_, (d - spec_.threshold_m) / closing);
+  const bool swept_ok = have_prev_ && k_prev_.size() == k.size() && t > t_prev_s_;
+  if (scheduled()) {
+    // the pairs due (sim/pair_schedule.hpp)
+    pos_buf_.resize(k.size());
+    vel_buf_.resize(k.size());
+    free_buf_.resize(k.size());
+    for (size_t b = 0; b < k.size(); ++b)
+      pos_buf_[b] = k[b].cog_m, vel_buf_[b] = k[b].vel_mps, free_buf_[b] = k[b].free;
+    schedule_.set_tidal_rate(tidal_per_s2_);
+    schedule_.collect_due(t, pos_buf_, vel_buf_, free_buf_, output_time, due_);
+    if (!all_pairs)
+      for (int i : due_) check_pair(i, t, k, refine, ref_pos, swept_ok, touched);
   }
+  // every pair (in a second call at the same time, those checked in the first are not
+  // checked again)
+  const bool again = have_prev_ && t == t_prev_s_;
+  if (!scheduled() || all_pairs)
+    for (int i = 0; i < static_cast<int>(pairs_.size()); ++i) {
+      const PairState& p = pairs_[static_cast<size_t>(i)];
+      if (!(again && p.active && p.t_checked_s == t))
+        check_pair(i, t, k, refine, ref_pos, swept_ok, touched);
+    }
+  k_prev_ = k;
+  t_prev_s_ = t;
+  have_prev_ = true;
   return touched;
+}
+
+void ClearanceMonitor::check_pair(int i, double t, const std::vector<BodyKinematics>& k,
+                                  const FlybyRefiner& refine, const Vec3& ref_pos, bool swept_ok,
+                                  std::vector<int>& touched) {
+  PairState& p = pairs_[static_cast<size_t>(i)];
+  const BodyKinematics& ka = k[static_cast<size_t>(p.a)];
+  const BodyKinematics& kb = k[static_cast<size_t>(p.b)];
+  const bool active = p.a == 0 ? kb.free : (ka.free || kb.free);
+  if (!active) return;
+  ++pair_checks_;
+  p.t_checked_s = t;
+  const bool was_active = p.active;
+  if (!p.active) {
+    p.active = true;
+    p.t_active_s = t;
+    p.range_rate_mps = 0.0;
+  }
+  const BodyGeometry& ga = geometry_[static_cast<size_t>(p.a)];
+  const BodyGeometry& gb = geometry_[static_cast<size_t>(p.b)];
+  const Vec3 dr = kb.cog_m - ka.cog_m, dv = kb.vel_mps - ka.vel_mps;
+  const double dc = dr.norm();
+  const double rdot = dc > 0.0 ? dr.dot(dv) / dc : 0.0;
+  const double rdot_prev = p.range_rate_mps;
+  p.cog_distance_m = dc;
+  p.range_rate_mps = rdot;
+  if (dc < p.min_cog_m) p.min_cog_m = dc, p.t_min_cog_s = t;
+
+  // broad phase: the bounding spheres' gap bounds the surface distance from below
+  const double gap = dc - ga.radius_m - gb.radius_m;
+  double d = gap;
+  Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
+  p.surface_exact = false;
+  if (!broad_phase_ || gap < spec_.near_distance_m) {
+    const double exact = surface_distance(p.a, p.b, ka, kb, &pa, &pb);
+    if (std::isfinite(exact)) d = exact, p.surface_exact = true;
+  }
+  p.surface_distance_m = d;
+  if (d < p.min_surface_m) p.min_surface_m = d, p.t_min_surface_s = t;
+  track_reapproach(p, t, dv.norm(), spec_.report_distance_m);
+
+  auto raise = [&](CollisionFlag f, double t_flag) { return raise_flag(p, f, t_flag); };
+  if (p.surface_exact && d <= spec_.threshold_m && raise(kFlagGeometry, t)) {
+    p.contact_point_m = 0.5 * (pa + pb);
+    p.contact_point_eci_m = ref_pos + p.contact_point_m;
+    p.contact_rel_vel_mps = dv;
+    p.contact_distance_m = d;
+    touched.push_back(i);
+  }
+  // a step longer than the pair's bound allowed: search it for a contact (swept test)
+  if (!(p.flags & kFlagGeometry) && was_active && swept_ok && p.safe_until_s < t)
+    if (swept_check(p, k, t, ref_pos)) touched.push_back(i);
+  // the sphere checks start a grace period after the pair's first separation
+  if (t - p.t_active_s >= spec_.sphere_grace_period_s) {
+    if (dc < ga.radius_m + gb.radius_m) raise(kFlagConstantSpheres, t);
+    const double age_a = t - (p.a == 0 || !ka.free ? p.t_active_s : ka.t_free_s);
+    const double age_b = t - (!kb.free ? p.t_active_s : kb.t_free_s);
+    // the growing spheres bound the short term (the paper's first orbit): each grows until
+    // its body is sphere_growth_cap_s old, and the pair is checked while one of the two is
+    // younger than that; past it the re-approaches' exact distances judge the pair
+    const double cap = spec_.sphere_growth_cap_s;
+    if (std::min(age_a, age_b) < cap) {
+      const double grown = ga.radius_m + gb.radius_m +
+                           spec_.sphere_growth_mps * (std::min(age_a, cap) + std::min(age_b, cap));
+      if (dc < grown) raise(kFlagGrowingSpheres, t);
+    }
+  }
+  track_flyby(p, t, d, dc, rdot_prev, rdot, refine);
+  // conservative advancement: no contact sooner than (distance - threshold) / closing bound
+  const double closing = dv.norm() + ka.rate_eci_radps.norm() * ga.radius_m +
+                         kb.rate_eci_radps.norm() * gb.radius_m;
+  p.safe_until_s = std::numeric_limits<double>::infinity();
+  if (d > spec_.threshold_m && closing > 0.0) {
+    const double safe = (d - spec_.threshold_m) / closing;
+    safe_step_s_ = std::min(safe_step_s_, safe);
+    p.safe_until_s = t + safe;
+  }
+  if (scheduled()) schedule_pair(i, t, k);
+}
+
+void ClearanceMonitor::schedule_pair(int i, double t, const std::vector<BodyKinematics>& k) {
+  // sim/pair_schedule.hpp: far, receding in the zone, or at the next update
+  PairState& p = pairs_[static_cast<size_t>(i)];
+  const BodyKinematics& ka = k[static_cast<size_t>(p.a)];
+  const BodyKinematics& kb = k[static_cast<size_t>(p.b)];
+  const double rsum = geometry_[static_cast<size_t>(p.a)].radius_m +
+                      geometry_[static_cast<size_t>(p.b)].radius_m;
+  const double age_a = t - (p.a == 0 || !ka.free ? p.t_active_s : ka.t_free_s);
+  const double age_b = t - (!kb.free ? p.t_active_s : kb.t_free_s);
+  const double zone = std::max({spec_.report_distance_m + rsum, spec_.flyby_distance_m,
+                                rsum + spec_.near_distance_m, rsum + spec_.threshold_m,
+                                rsum + spec_.sphere_growth_mps * (age_a + age_b)});
+  const double dc = p.cog_distance_m, v = (kb.vel_mps - ka.vel_mps).norm();
+  const double e = 2.0 * (schedule_.slack_mps(p.a) + schedule_.slack_mps(p.b));
+  const double g2 = 2.0 * spec_.sphere_growth_mps;
+  const double c = v + e + g2;
+  const double h = max_step_s_;
+  const double margin = 2.0 * c * h;
+  if (dc > zone + margin) {
+    const double t_next = t + (dc - zone - margin) / c;
+    schedule_.schedule(i, t, t_next, false);
+    // no contact before the pair has come near and then crossed its margin
+    p.safe_until_s = std::max(p.safe_until_s, t_next + 2.0 * h);
+    return;
+  }
+  const double rdot = p.range_rate_mps;
+  const bool rising = p.n_samples == 2 && p.sample_m[0] < p.sample_m[1];
+  if (dc - rsum >= spec_.near_distance_m && rdot > e + g2 && rising) {
+    const double tau = dc * (rdot - e - g2) / ((e + g2) * (v + e));
+    double t_next = t + tau - 2.0 * h;
+    // the sphere checks' first time is not skipped
+    const double t_grace = p.t_active_s + spec_.sphere_grace_period_s;
+    if (t < t_grace) t_next = std::min(t_next, t_grace);
+    if (t_next > t) {
+      schedule_.schedule(i, t, t_next, true);
+      // the CoG distance only grows until t_next: no contact before the gap is closed after it
+      const double gap = dc - rsum - spec_.threshold_m;
+      p.safe_until_s = std::max(p.safe_until_s, t_next + gap / c);
+      return;
+    }
+  }
+  schedule_.schedule(i, t, t, false);
+}
+
+void ClearanceMonitor::track_flyby(PairState& p, double t, double d, double dc, double rdot_prev,
+                                   double rdot, const FlybyRefiner& refine) {
+  const bool close = dc < spec_.flyby_distance_m;
+  // a sampled local minimum of the surface distance inside the encounter (at the previous
+  // sample): refined over the two steps around it
+  if (p.n_samples == 2 && p.sample_close[1] && p.sample_exact[0] == p.surface_exact &&
+      p.sample_exact[1] == p.surface_exact && p.sample_m[1] < p.sample_m[0] &&
+      d > p.sample_m[1]) {
+    double t_min = p.sample_t_s[1], m = p.sample_m[1];
+    if (refine) {
+      double t_r = t_min;
+      const double r = refine(p.a, p.b, p.sample_t_s[0], t_r);
+      if (r < m) m = r, t_min = t_r;
+    }
+    note_encounter(p, m, t_min);
+  }
+  // the encounter starts with the approach (the range rate turning negative) inside the fly-by
+  // distance
+  if (rdot < 0.0 && rdot_prev >= 0.0) {
+    p.encounter_min_m = std::numeric_limits<double>::infinity();
+    p.in_flyby = false;
+  }
+  if (close) {
+    note_encounter(p, d, t);
+  } else {
+    p.encounter_min_m = std::numeric_limits<double>::infinity();
+    p.in_flyby = false;
+  }
+  // close fly-by: approach then recession below the fly-by distance, nothing else flagged;
+  // the step of the CoG minimum is refined too, and the encounter's minimum so far counts
+  if (rdot_prev < 0.0 && rdot >= 0.0 && close &&
+      !(p.flags & (kFlagGeometry | kFlagConstantSpheres | kFlagGrowingSpheres))) {
+    double t_min = t;
+    double refined = refine ? refine(p.a, p.b, t_prev_s_, t_min) : d;
+    if (!(refined < d)) refined = d, t_min = t;
+    raise_flag(p, kFlagFlyby, t);
+    p.in_flyby = true;
+    note_encounter(p, refined, t_min);
+    if (p.encounter_min_m < p.flyby_min_m)
+      p.flyby_min_m = p.encounter_min_m, p.t_flyby_s = p.t_encounter_min_s;
+  }
+  p.sample_t_s[0] = p.sample_t_s[1], p.sample_m[0] = p.sample_m[1];
+  p.sample_exact[0] = p.sample_exact[1], p.sample_close[0] = p.sample_close[1];
+  p.sample_t_s[1] = t, p.sample_m[1] = d, p.sample_exact[1] = p.surface_exact;
+  p.sample_close[1] = close;
+  p.n_samples = std::min(2, p.n_samples + 1);
+}
+
+bool ClearanceMonitor::swept_check(PairState& p, const std::vector<BodyKinematics>& k, double t,
+                                   const Vec3& ref_pos) {
+  const size_t a = static_cast<size_t>(p.a), b = static_cast<size_t>(p.b);
+  ++swept_tests_;
+  SweptContact c;
+  try {
+    c = swept_contact(
+        k_prev_[a], k[a], k_prev_[b], k[b], geometry_[a], geometry_[b], t_prev_s_, t,
+        spec_.threshold_m,
+        [&](const BodyKinematics& x, const BodyKinematics& y) {
+          return surface_distance(p.a, p.b, x, y);
+        });
+  } catch (const std::runtime_error& e) {
+    throw PairCheckFailure(p.a, p.b,
+                           "between t = " + std::to_string(t_prev_s_) + " s and " +
+                               std::to_string(t) + " s " + e.what() +
+                               ": the contact can be neither found nor ruled out");
+  }
+  if (!c.hit) return false;
+  Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
+  surface_distance(p.a, p.b, c.a, c.b, &pa, &pb);
+  p.flags |= kFlagGeometry;
+  p.t_flag_s[0] = c.t_s;
+  p.contact_point_m = 0.5 * (pa + pb);
+  p.contact_point_eci_m = ref_pos + p.contact_point_m;
+  p.contact_rel_vel_mps = c.b.vel_mps - c.a.vel_mps;
+  p.contact_distance_m = c.distance_m;
+  if (c.distance_m < p.min_surface_m) p.min_surface_m = c.distance_m, p.t_min_surface_s = c.t_s;
+  return true;
 }
 
 }  // namespace mast

@@ -6,10 +6,13 @@
 
 #include <functional>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "geometry/shape.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/pair_schedule.hpp"
 #include "sim/reapproach.hpp"
 
 namespace mast {
@@ -62,7 +65,9 @@ struct PairState {
   bool active = false;
   /// When monitoring started (the first of the two separated), s.
   double t_active_s = 0.0;
-  /// Latest values (at the last step).
+  /// Latest values, at the pair's last check (t_checked_s): every update while the pair is
+  /// near, and the run's last update; a far pair's stay as they were when last checked.
+  double t_checked_s = 0.0;
   double cog_distance_m = std::numeric_limits<double>::infinity();
   /// Latest surface distance, m; exact (GJK) when surface_exact, else the bounding-sphere gap.
   double surface_distance_m = std::numeric_limits<double>::infinity();
@@ -76,14 +81,33 @@ struct PairState {
   /// CollisionFlag bits raised, and the first time of each (index = bit position), s.
   unsigned flags = 0;
   double t_flag_s[4] = {0, 0, 0, 0};
-  /// Fly-by: the minimum surface distance and its time from the refined re-simulation.
+  /// Fly-by: the smallest surface distance of the encounters (from the range rate turning
+  /// negative to leaving flyby_distance_m or approaching again, CoG distance below
+  /// flyby_distance_m) and its time: every sampled local minimum of the surface distance in
+  /// one is refined by re-simulating the two steps around it, and the step of the CoG minimum
+  /// too; never above a sample of the encounter.
   double flyby_min_m = std::numeric_limits<double>::infinity();
   double t_flyby_s = 0.0;
+  /// The smallest surface distance (sampled or refined) of the encounter in progress
+  /// (infinity outside one), and its time; in_flyby once its CoG minimum was passed.
+  double encounter_min_m = std::numeric_limits<double>::infinity();
+  double t_encounter_min_s = 0.0;
+  bool in_flyby = false;
+  /// The two samples before this one (time, surface distance, exact, CoG distance below
+  /// flyby_distance_m), for the local minima of the surface distance; n_samples of them valid.
+  double sample_t_s[2] = {0, 0}, sample_m[2] = {0, 0};
+  bool sample_exact[2] = {false, false}, sample_close[2] = {false, false};
+  int n_samples = 0;
+  /// No contact before this time, by the conservative bound at the last check, s; a step
+  /// beyond it is searched by the swept test (sim/swept_contact.hpp).
+  double safe_until_s = std::numeric_limits<double>::infinity();
   /// Geometric contact: the contact point (relative frame, and ECI at the contact) and the
   /// relative velocity of the CoGs, m/s.
   Vec3 contact_point_m = Vec3::Zero();
   Vec3 contact_point_eci_m = Vec3::Zero();
   Vec3 contact_rel_vel_mps = Vec3::Zero();
+  /// Geometric contact: the surface distance at the contact, m (at most threshold_m).
+  double contact_distance_m = 0.0;
   /// Every local minimum of the surface distance below collision/report_distance_m, in time
   /// order (sim/reapproach.hpp); at most kMaxReapproaches are kept.
   std::vector<Reapproach> reapproaches;
@@ -94,20 +118,46 @@ struct PairState {
 /// about two per orbit).
 constexpr size_t kMaxReapproaches = 2000;
 
-/// Re-simulates the last step for bodies a and b with a fine step; returns the minimum surface
-/// distance and sets its time.
-using FlybyRefiner = std::function<double(int a, int b, double& t_min_s)>;
+/// Re-simulates bodies a and b from t_from_s (the start of the last step or of the step before
+/// it) to now with a fine step; returns the minimum surface distance and sets its time (when
+/// it cannot, the distance now and its time).
+using FlybyRefiner = std::function<double(int a, int b, double t_from_s, double& t_min_s)>;
+
+/// A pair the checks cannot decide (the swept test would not end): the run must stop.
+class PairCheckFailure : public std::runtime_error {
+ public:
+  PairCheckFailure(int a, int b, const std::string& what)
+      : std::runtime_error(what), body_a(a), body_b(b) {}
+  int body_a, body_b;
+};
 
 class ClearanceMonitor {
  public:
   void reset(std::vector<BodyGeometry> geometry, const CollisionSpec& spec);
   /// Checks every pair at time t_s. Returns the pairs that touched geometrically in this call
-  /// (newly flagged), in pair order.
+  /// (newly flagged), in pair order. A pair whose step since the last call was longer than its
+  /// conservative bound allowed is searched for a contact between the two calls (swept test);
+  /// the contact time is then the flag's time.
+  /// With all_pairs, every pair is checked (the run's last update: the latest values of every
+  /// pair are then current); at an output_time, every pair within the report distance.
   std::vector<int> update(double t_s, const std::vector<BodyKinematics>& k,
-                          const FlybyRefiner& refine, const Vec3& ref_pos_eci_m = Vec3::Zero());
+                          const FlybyRefiner& refine, const Vec3& ref_pos_eci_m = Vec3::Zero(),
+                          bool all_pairs = false, bool output_time = false);
   /// With the broad phase off (the brute-force baseline), GJK runs on every monitored pair at
   /// every update. On by default; reset() keeps the setting.
   void set_broad_phase(bool on) { broad_phase_ = on; }
+  /// The longest step the run takes between two updates, s, and the gravity gradient's scale
+  /// (about 3 mu / r^3), 1/s^2: with them (and the broad phase on), each pair is checked on its
+  /// own calendar (sim/pair_schedule.hpp) instead of at every update. An infinite step (the
+  /// default): every pair at every update. reset() keeps the setting.
+  void set_schedule(double max_step_s, double tidal_per_s2) {
+    max_step_s_ = max_step_s;
+    tidal_per_s2_ = tidal_per_s2;
+  }
+  /// Pair checks made so far (the narrow phase runs in some of them).
+  long long pair_checks() const { return pair_checks_; }
+  /// Bodies whose velocity left its slack (every pair of theirs checked at once) so far.
+  long long schedule_kicks() const { return schedule_.kicks(); }
   /// No monitored pair can touch within this time (conservative advancement), s.
   double safe_step_s() const { return safe_step_s_; }
   const std::vector<PairState>& pairs() const { return pairs_; }
@@ -117,14 +167,41 @@ class ClearanceMonitor {
                           Vec3* point_a = nullptr, Vec3* point_b = nullptr) const;
   /// Narrow-phase (GJK) evaluations so far.
   long long narrow_checks() const { return narrow_checks_; }
+  /// Swept tests run so far.
+  long long swept_tests() const { return swept_tests_; }
 
  private:
   std::vector<BodyGeometry> geometry_;
   CollisionSpec spec_;
   std::vector<PairState> pairs_;
+  bool scheduled() const { return broad_phase_ && std::isfinite(max_step_s_); }
+  // one pair's check at t_s; a new geometric contact is appended to touched
+  void check_pair(int pair, double t_s, const std::vector<BodyKinematics>& k,
+                  const FlybyRefiner& refine, const Vec3& ref_pos, bool swept_ok,
+                  std::vector<int>& touched);
+  // the pair's next check after one at t_s
+  void schedule_pair(int pair, double t_s, const std::vector<BodyKinematics>& k);
+  // the fly-by bookkeeping of one pair's sample at t_s
+  void track_flyby(PairState& p, double t_s, double d_m, double dc_m, double rdot_prev_mps,
+                   double rdot_mps, const FlybyRefiner& refine);
+  // the swept test of one pair over the step since the last call; true on a new contact
+  bool swept_check(PairState& p, const std::vector<BodyKinematics>& k, double t_s,
+                   const Vec3& ref_pos);
   double safe_step_s_ = std::numeric_limits<double>::infinity();
   bool broad_phase_ = true;
   mutable long long narrow_checks_ = 0;
+  long long swept_tests_ = 0;
+  long long pair_checks_ = 0;
+  double max_step_s_ = std::numeric_limits<double>::infinity();
+  double tidal_per_s2_ = 0.0;
+  PairSchedule schedule_;
+  std::vector<int> due_;
+  std::vector<Vec3> pos_buf_, vel_buf_;
+  std::vector<char> free_buf_;
+  /// The bodies at the last call and its time (the swept test's start).
+  std::vector<BodyKinematics> k_prev_;
+  double t_prev_s_ = 0.0;
+  bool have_prev_ = false;
   mutable std::vector<PlacedShape> scratch_a_, scratch_b_;
 };
 

@@ -207,6 +207,8 @@ struct StepRecord {
   bool had_ode = false;
   std::vector<RigidState> start_states;
   std::vector<ExternalLoads> loads;
+  /// Each body's group during the step.
+  std::vector<int> body_group;
 };
 
 /// All run-time state of a run.
@@ -238,6 +240,9 @@ struct SimData {
   std::vector<ExternalLoads> host_loads;
   std::vector<ExternalLoads> host_group_loads;
   StepRecord step_record;
+  /// The record of the step before it (the fly-by refinement re-simulates both around a local
+  /// minimum of a pair's surface distance).
+  StepRecord step_record_before;
 
   /// What the run records.
   std::vector<Event> events;

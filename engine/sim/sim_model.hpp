@@ -22,6 +22,10 @@ struct SimulationOptions {
   /// Host-driven mode (Simulation::set_host_driven): the host prescribes the upper stage's
   /// motion; not with brute_force.
   bool host_driven = false;
+  /// Every monitored pair checked at every update, as before the pairs' calendar
+  /// (sim/pair_schedule.hpp): the reference its tests and benchmarks compare with. The broad
+  /// phase (GJK only for pairs within collision/near_distance_m) stays on.
+  bool all_pairs_every_update = false;
 };
 
 /// The model of a run as the stages see it.

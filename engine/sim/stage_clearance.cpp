@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/errors.hpp"
 #include "sim/body_state.hpp"
 #include "sim/stages.hpp"
 
@@ -12,23 +13,26 @@ namespace mast {
 
 namespace {
 
-double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double& t_min) {
-  // re-simulate the last step for the two bodies' groups with a fine step (both in free
-  // flight then; otherwise the step's end value stands)
+// re-simulates one recorded step for bodies a and b from its start to t_end_s with a fine step
+// (both outside ODE then, in the same groups as now); lowers best and sets t_min on a smaller
+// surface distance. False when the step cannot be re-simulated.
+bool refine_step(const SimModel& m, const SimData& d, const StepRecord& rec, double t_end, int a,
+                 int b, double& best, double& t_min) {
   const int ga = d.bodies[a].group, gb = d.bodies[b].group;
-  const StepRecord& rec = d.step_record;
-  t_min = d.t_s;
-  const auto current = [&](int body) {
-    return body_kinematics(d, body, d.groups[d.bodies[body].group].state);
-  };
-  double best = d.clearance.surface_distance(a, b, current(a), current(b));
   // (a prescribed upper stage is not re-propagated: the step's end value stands)
   if (rec.had_ode || (m.options.host_driven && (ga == 0 || gb == 0)) ||
       ga >= static_cast<int>(rec.start_states.size()) ||
-      gb >= static_cast<int>(rec.start_states.size()))
-    return best;
-  const double t0 = rec.t0_s, span = d.t_s - t0;
-  if (!(span > 0.0)) return best;
+      gb >= static_cast<int>(rec.start_states.size()) ||
+      rec.body_group.size() != d.bodies.size())
+    return false;
+  // the two groups hold the same bodies as then (a hand-over since changes a group's mass
+  // properties, hence where its bodies are)
+  for (size_t body = 0; body < d.bodies.size(); ++body) {
+    const int then = rec.body_group[body], now = d.bodies[body].group;
+    if ((then == ga || now == ga || then == gb || now == gb) && then != now) return false;
+  }
+  const double t0 = rec.t0_s, span = t_end - t0;
+  if (!(span > 0.0)) return false;
   const int n = std::max(1, static_cast<int>(std::ceil(span / m.scenario.collision.refine_dt_s)));
   const double h = span / n;
   const double max_rot = m.scenario.sim.step.max_rotation_per_substep_rad;
@@ -47,6 +51,23 @@ double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double& t
         d.clearance.surface_distance(a, b, body_kinematics(d, a, sa), body_kinematics(d, b, sb));
     if (dist < best) best = dist, t_min = t;
   }
+  return true;
+}
+
+double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double t_from,
+                    double& t_min) {
+  // the distance now, then the last step re-simulated, and the step before it when the search
+  // starts there
+  t_min = d.t_s;
+  const auto current = [&](int body) {
+    return body_kinematics(d, body, d.groups[d.bodies[body].group].state);
+  };
+  double best = d.clearance.surface_distance(a, b, current(a), current(b));
+  const StepRecord& rec = d.step_record;
+  const StepRecord& before = d.step_record_before;
+  refine_step(m, d, rec, d.t_s, a, b, best, t_min);
+  if (t_from < rec.t0_s && before.t0_s == t_from && !before.start_states.empty())
+    refine_step(m, d, before, rec.t0_s, a, b, best, t_min);
   return best;
 }
 
@@ -63,9 +84,21 @@ void update_clearance(const SimModel& m, SimData& d) {
   k.resize(d.bodies.size());
   for (int b = 0; b < n; ++b) k[b] = body_kinematics(d, b, d.groups[d.bodies[b].group].state);
   const SimData& cd = d;
-  const std::vector<int> touched = d.clearance.update(
-      d.t_s, k, [&](int a, int b, double& t_min) { return refine_flyby(m, cd, a, b, t_min); },
-      d.ref.state().pos_m);
+  // an output time (as output_due will find): pairs.csv's rows are current
+  const bool output_time =
+      d.t_s >= static_cast<double>(d.next_output_index) * m.scenario.sim.output_dt_s;
+  std::vector<int> touched;
+  try {
+    touched = d.clearance.update(
+        d.t_s, k,
+        [&](int a, int b, double t_from, double& t_min) {
+          return refine_flyby(m, cd, a, b, t_from, t_min);
+        },
+        d.ref.state().pos_m, d.t_s >= m.scenario.sim.t_end_s, output_time);
+  } catch (const PairCheckFailure& e) {
+    const std::string who = body_name(m.scenario, e.body_a) + "/" + body_name(m.scenario, e.body_b);
+    throw NumericalFailure(who, d.t_s, "pair " + who + ": " + e.what());
+  }
   for (int i : touched) {
     const PairState& p = d.clearance.pairs()[static_cast<size_t>(i)];
     const Vec3& c = p.contact_point_eci_m;
@@ -74,12 +107,14 @@ void update_clearance(const SimModel& m, SimData& d) {
     e.kind = EventKind::kCollision;
     e.body = p.b;
     e.other = p.a;
-    const double values[5] = {c.x(), c.y(), c.z(), p.surface_distance_m,
+    const double values[5] = {c.x(), c.y(), c.z(), p.contact_distance_m,
                               p.contact_rel_vel_mps.norm()};
     for (int v = 0; v < 5; ++v) e.value[v] = values[v];
     d.events.push_back(e);
     if (!m.scenario.collision.continue_after_collision) d.stopped = true;
   }
+  // a run stopped by a contact: every pair's latest values are current (pairs.csv's last rows)
+  if (d.stopped) d.clearance.update(d.t_s, k, nullptr, d.ref.state().pos_m, true, false);
 }
 
 }  // namespace mast

@@ -1,6 +1,8 @@
 // The forces stage: drag and the host's loads held over the step, and every held load (with
 // relative gravity) applied to the bodies hosted in ODE.
 
+#include <utility>
+
 #include "core/frames.hpp"
 #include "environment/atmosphere.hpp"
 #include "environment/gravity.hpp"
@@ -46,6 +48,7 @@ void drag_loads(const SimModel& m, SimData& d, double t_s) {
 
 void record_step_start(const SimModel& m, SimData& d, const OdeWorld& w, double t0) {
   (void)m;
+  std::swap(d.step_record_before, d.step_record);
   StepRecord& rec = d.step_record;
   rec.t0_s = t0;
   rec.had_ode = w.body_count() > 0;
@@ -55,6 +58,8 @@ void record_step_start(const SimModel& m, SimData& d, const OdeWorld& w, double 
     rec.start_states[i] = d.groups[i].state;
     rec.loads[i] = {d.groups[i].drag_eci_n, Vec3::Zero()};
   }
+  rec.body_group.resize(d.bodies.size());
+  for (size_t b = 0; b < d.bodies.size(); ++b) rec.body_group[b] = d.bodies[b].group;
   rec.loads[0].force_eci_n += d.aocs.thrust_eci_n;
   rec.loads[0].torque_body_nm = d.aocs.torque_body_nm;
   // host loads to their groups: force at the group's CoG and torque about it (ECI)

@@ -20,6 +20,11 @@ bool step(const SimModel& m, SimData& d, OdeWorld& w, double t_limit) {
     if (d.t_s >= d.host.t1_s) return false;
     t_limit = std::min(t_limit, d.host.t1_s);
   }
+  // the first step: the bodies free from t = 0 are checked before it (and bound its length)
+  if (d.steps == 0) {
+    update_clearance(m, d);
+    if (finished(m, d)) return true;
+  }
   const double t0 = d.t_s;
   const double t1 = next_stop_time(m, d, w, t_limit);
   if (m.options.brute_force) update_stack_state(d);

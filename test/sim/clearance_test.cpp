@@ -302,3 +302,140 @@ TEST_CASE("growing spheres: a pair whose bodies are both older than the cap is n
   grown.run_to_end();
   CHECK((pair(grown, 0, 1).flags & kFlagGrowingSpheres));
 }
+
+TEST_CASE("a body free from t = 0 is checked before the first step") {
+  // a 0.1 m cube 0.5 m from a 1 cm plate, closing at 1 m/s: the first 1 s coast step would
+  // carry it through the plate; contact when its face is threshold_m (1 mm) from the plate's,
+  // (0.5 - 0.05 - 0.005 - 0.001) m / 1 m/s = 0.444 s
+  auto sc = flyby_scenario(Vec3(0.0, 0.0, -0.5), Vec3(0.0, 0.0, 1.0), 3.0);
+  sc->upper_stage.shapes = {box(Vec3(1, 1, 0.01))};
+  sc->payloads[0].shapes = {box(Vec3(0.1, 0.1, 0.1))};
+  Simulation sim(sc);
+  sim.run_to_end();
+  REQUIRE(sim.stopped_by_collision());
+  const PairState& p = pair(sim, 0, 1);
+  MESSAGE("contact at " << p.t_flag_s[0] << " s (analytic 0.444 s)");
+  CHECK(p.t_flag_s[0] == doctest::Approx(0.444).epsilon(2e-3));
+}
+
+TEST_CASE("a pair faster than min_step_s can resolve is caught by the swept test") {
+  // a 0.1 m cube at 1000 m/s, 45 degrees to a 1 cm plate through its centre: the 1 ms floor
+  // of the close-approach steps is 1 m of travel, ten times the cube; contact when the cube's
+  // face is 1 mm from the plate's: its centre at z = -0.056 m, (20 - 0.056) / 707.107 s
+  const double v = 1000.0, c45 = std::sqrt(0.5);
+  auto sc = flyby_scenario(Vec3(-20.0, 0.0, -20.0), Vec3(v * c45, 0.0, v * c45), 1.0);
+  sc->upper_stage.shapes = {box(Vec3(1, 1, 0.01))};
+  sc->payloads[0].shapes = {box(Vec3(0.1, 0.1, 0.1))};
+  Simulation sim(sc);
+  sim.run_to_end();
+  REQUIRE(sim.stopped_by_collision());
+  const PairState& p = pair(sim, 0, 1);
+  const double t_analytic = (20.0 - 0.056) / (v * c45);
+  MESSAGE("contact at " << p.t_flag_s[0] << " s (analytic " << t_analytic << " s), distance "
+                        << p.contact_distance_m << " m; the run stopped at " << sim.time_s()
+                        << " s; " << sim.clearance().swept_tests() << " swept tests");
+  CHECK(std::abs(p.t_flag_s[0] - t_analytic) < 2e-6);
+  CHECK(p.contact_distance_m <= sc->collision.threshold_m);
+  CHECK(p.contact_distance_m >= 0.0);
+  CHECK(p.min_surface_m <= sc->collision.threshold_m);
+  CHECK(sim.clearance().swept_tests() > 0);
+  bool alert = false;
+  for (const Event& e : sim.events()) alert |= e.kind == EventKind::kCollision;
+  CHECK(alert);
+}
+
+TEST_CASE("fly-by: the refinement finds the surface-distance minimum, not the CoG minimum's") {
+  // a 2 m rod spinning at 0.05 rad/s flies past a 0.5 m sphere at 0.2 m/s, its track 1.9 m
+  // from the centre (CoG minimum at 20.37 s); the rod points at the sphere about 2.3 s later,
+  // where the surface distance has its minimum (0.476 m by a 2 ms kinematic model, 0.56 m
+  // over the step of the CoG minimum)
+  const OrbitalElements el = test::table4_elements();
+  const double n = std::sqrt(EarthConstants{}.mu_m3ps2 / std::pow(el.semi_major_axis_m, 3));
+  const Vec3 r0(-0.2 * 20.37, 0.0, -1.9);
+  const Vec3 w_lvlh(0.0, -n, 0.0);
+  auto sc = flyby_scenario(r0, Vec3(0.2, 0.0, 0.0) - w_lvlh.cross(r0), 45.0);
+  sc->upper_stage.shapes = {sphere(0.5)};
+  sc->payloads[0].shapes = {box(Vec3(2.0, 0.1, 0.1))};
+  sc->payloads[0].free_initial->rate_body_radps = Vec3(0.0, 0.05, 0.0);
+  Simulation sim(sc);
+  sim.run_to_end();
+  const PairState& p = pair(sim, 0, 1);
+  REQUIRE((p.flags & kFlagFlyby));
+  // the reference: the same flight sampled every 2 ms
+  auto fine = std::make_shared<Scenario>(*sc);
+  fine->sim.step.coast_dt_s = 0.002;
+  Simulation ref(fine);
+  ref.run_to_end();
+  const PairState& q = pair(ref, 0, 1);
+  MESSAGE("fly-by refined " << p.flyby_min_m << " m at " << p.t_flyby_s << " s; run minimum "
+                            << p.min_surface_m << " m at " << p.t_min_surface_s
+                            << " s; 2 ms reference " << q.min_surface_m << " m at "
+                            << q.t_min_surface_s << " s");
+  CHECK(p.flyby_min_m <= p.min_surface_m);
+  CHECK(std::abs(p.flyby_min_m - q.min_surface_m) < 2e-4);
+  CHECK(std::abs(p.t_flyby_s - q.t_min_surface_s) < 0.05);
+  CHECK(p.t_flyby_s > 21.0);  // not the CoG minimum's step
+}
+
+namespace {
+
+// the same scenario with every pair checked at every update, against the pairs' calendar:
+// flags, fly-bys and every minimum below the report distance the same; a minimum above it
+// (a pair never nearer than its zone) at most that of the calendar's checks
+void check_calendar_matches_all_pairs(const std::shared_ptr<const Scenario>& sc) {
+  SimulationOptions every;
+  every.all_pairs_every_update = true;
+  Simulation cal(sc), all(sc, every);
+  cal.run_to_end();
+  all.run_to_end();
+  CHECK(cal.time_s() == all.time_s());
+  CHECK(cal.steps_taken() == all.steps_taken());
+  const auto& a = cal.clearance().pairs();
+  const auto& b = all.clearance().pairs();
+  REQUIRE(a.size() == b.size());
+  int near = 0, far = 0, flagged = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].active == b[i].active);
+    if (!b[i].active) continue;
+    CHECK(a[i].flags == b[i].flags);
+    for (int f = 0; f < 4; ++f)
+      if (b[i].flags & (1u << f)) CHECK(a[i].t_flag_s[f] == b[i].t_flag_s[f]);
+    flagged += b[i].flags != 0;
+    if (b[i].flags & kFlagFlyby) CHECK(a[i].flyby_min_m == b[i].flyby_min_m);
+    if (b[i].min_surface_m < sc->collision.report_distance_m) {
+      ++near;
+      CHECK(a[i].min_surface_m == b[i].min_surface_m);
+      CHECK(a[i].t_min_surface_s == b[i].t_min_surface_s);
+    } else {
+      ++far;
+      CHECK(a[i].min_surface_m >= b[i].min_surface_m);
+    }
+    // the run's last update checks every pair
+    if (all.time_s() >= sc->sim.t_end_s) CHECK(a[i].cog_distance_m == b[i].cog_distance_m);
+  }
+  MESSAGE(sc->name << ": " << near << " pairs below the report distance, " << far
+                   << " never nearer, " << flagged << " flagged; pair checks "
+                   << cal.clearance().pair_checks() << " (calendar) vs "
+                   << all.clearance().pair_checks() << " (every pair, every update); kicks "
+                   << cal.clearance().schedule_kicks());
+  CHECK(cal.clearance().pair_checks() < all.clearance().pair_checks());
+}
+
+}  // namespace
+
+TEST_CASE("the pairs' calendar gives the all-pairs verdicts and minima (vega_ssms, collision)") {
+  for (const char* f : {"/scenarios/vega_ssms.json", "/scenarios/collision_case.json"}) {
+    const LoadResult r = load_scenario_file(std::string(MAST_SOURCE_DIR) + f);
+    REQUIRE(r.ok());
+    check_calendar_matches_all_pairs(r.scenario);
+  }
+}
+
+TEST_CASE("the pairs' calendar gives the all-pairs verdicts and minima (rideshare, 30 payloads)") {
+  const LoadResult r =
+      load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/rideshare_150.json");
+  REQUIRE(r.ok());
+  auto sc = std::make_shared<Scenario>(*r.scenario);
+  sc->payloads.resize(30);
+  check_calendar_matches_all_pairs(sc);
+}

@@ -1,0 +1,85 @@
+#include "sim/pair_schedule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mast {
+
+void PairSchedule::reset(int bodies) {
+  n_ = bodies;
+  const size_t pairs = static_cast<size_t>(bodies) * static_cast<size_t>(std::max(bodies - 1, 0)) / 2;
+  v_ref_.assign(static_cast<size_t>(bodies), Vec3::Zero());
+  slack_.assign(static_cast<size_t>(bodies), kSlackMin_mps);
+  free_prev_.assign(static_cast<size_t>(bodies), 0);
+  started_ = false;
+  near_.clear();
+  near_next_.clear();
+  in_zone_.clear();
+  far_ = decltype(far_)();
+  t_next_.assign(pairs, std::numeric_limits<double>::infinity());
+  t_marked_.assign(pairs, std::numeric_limits<double>::quiet_NaN());
+  kicks_ = 0;
+}
+
+void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
+                               const std::vector<char>& free, bool output_time,
+                               std::vector<int>& due) {
+  due.clear();
+  auto add = [&](int p) {
+    if (t_marked_[static_cast<size_t>(p)] == t) return;
+    t_marked_[static_cast<size_t>(p)] = t;
+    due.push_back(p);
+  };
+  // the near pairs, every update
+  std::swap(near_, near_next_);
+  near_.clear();
+  for (int p : near_next_) add(p);
+  // at an output time, the pairs skipped inside their zones (still skipped)
+  if (output_time) {
+    for (int p : in_zone_)
+      if (t_next_[static_cast<size_t>(p)] > t) add(p);
+    in_zone_.clear();
+  }
+  // the far pairs whose time has come (an entry is stale when the pair was rescheduled since)
+  while (!far_.empty() && far_.top().first <= t) {
+    const Entry e = far_.top();
+    far_.pop();
+    if (e.first == t_next_[static_cast<size_t>(e.second)]) add(e.second);
+  }
+  // kicked bodies: every pair of theirs, and their references taken again
+  for (int i = 0; i < n_; ++i) {
+    const size_t s = static_cast<size_t>(i);
+    const bool freed = free[s] && !free_prev_[s];
+    free_prev_[s] = free[s];
+    if (started_ && !freed && (vel[s] - v_ref_[s]).norm() <= slack_[s]) continue;
+    v_ref_[s] = vel[s];
+    slack_[s] = kSlackMin_mps + tidal_per_s2_ * pos[s].norm() * kSlackHorizon_s;
+    ++kicks_;
+    for (int j = 0; j < n_; ++j)
+      if (j != i) add(pair_index(std::min(i, j), std::max(i, j)));
+  }
+  started_ = true;
+  std::sort(due.begin(), due.end());
+}
+
+void PairSchedule::schedule(int pair, double t, double t_next, bool in_zone) {
+  t_next_[static_cast<size_t>(pair)] = t_next;
+  if (t_next <= t) {
+    near_.push_back(pair);
+    return;
+  }
+  far_.push({t_next, pair});
+  if (!in_zone) return;
+  in_zone_.push_back(pair);
+  // a long run without outputs: drop the entries no longer skipped, and repeats
+  if (in_zone_.size() > 2 * t_next_.size() + 64) {
+    std::sort(in_zone_.begin(), in_zone_.end());
+    in_zone_.erase(std::unique(in_zone_.begin(), in_zone_.end()), in_zone_.end());
+    in_zone_.erase(std::remove_if(in_zone_.begin(), in_zone_.end(),
+                                  [&](int p) { return !(t_next_[static_cast<size_t>(p)] > t); }),
+                   in_zone_.end());
+  }
+}
+
+}  // namespace mast

@@ -1,0 +1,89 @@
+#pragma once
+// The clearance checks' calendar (not all pairs at every step): each monitored pair has a
+// next-check time from a conservative bound, and only the pairs that are due are checked.
+//
+// A body's slack is how far its velocity may drift from its velocity at its reference time
+// before the body is "kicked": every pair of it is then checked at once and its reference
+// taken again (springs, thrust, gravity differences, the relative frame's re-centring all
+// show up that way). Until a kick, each body's velocity stays within 2 slack of its velocity at
+// any of its pairs' checks, so a pair's relative velocity within E = 2 (slack_a + slack_b) of
+// the one checked. The slack is kSlackMin_mps plus the gravity-gradient drift over
+// kSlackHorizon_s at the body's distance from the reference point (tidal rate x distance x
+// horizon): near bodies keep a tight bound, far ones do not kick every second.
+//
+// A pair is in its zone while its CoG distance is within Z (the largest CoG distance at which
+// any of its checks can fire: the report distance, the fly-by distance, the GJK distance, the
+// growing spheres, each with the bounding radii). Three cases at a check at t:
+//  - far (d > Z + M, M = 2 c h_max, c = |v_rel| + E + 2 growth rate, h_max the longest step):
+//    next due when it could have come to Z + M, t + (d - Z - M) / c; every update at which
+//    the pair is in its zone, and the two before it, check it;
+//  - receding in the zone beyond the GJK distance (sphere gap >= near_distance_m, range rate
+//    r' > E + 2 growth rate, the last two samples rising): its CoG distance keeps rising, faster
+//    than the growing spheres, for tau = d (r' - E - 2 g) / ((E + 2 g)(|v_rel| + E)) (from
+//    |r0 + v0 s| >= d + r' s and r'(s) >= d r' / (d + (|v_rel| + E) s) - E); next due 2 h_max
+//    before that (so that the sample before any turn is taken), never past the end of the
+//    sphere checks' grace period, and at every output time (pairs.csv's rows);
+//  - otherwise at the next update.
+// A skipped sample can then hold no flag, no minimum and no fly-by: they come out as with all
+// pairs checked at every update (the minimum of a pair never nearer than its zone is the
+// smallest at its checks). The checks are found in O(N) per update (the bodies' velocities)
+// plus O(k log P) for the k pairs due.
+
+#include <cstdint>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace mast {
+
+class PairSchedule {
+ public:
+  /// A body's slack: kSlackMin_mps plus tidal rate x its distance from the reference point x
+  /// kSlackHorizon_s.
+  static constexpr double kSlackMin_mps = 0.01;
+  static constexpr double kSlackHorizon_s = 60.0;
+
+  /// n bodies, pairs (a, b) with a < b in the monitor's order.
+  void reset(int bodies);
+  /// The gravity gradient's scale, 1/s^2 (about 3 mu / r^3): sizes the slacks.
+  void set_tidal_rate(double per_s2) { tidal_per_s2_ = per_s2; }
+  /// Index of pair (a, b), a < b.
+  int pair_index(int a, int b) const {
+    return a * n_ - a * (a + 1) / 2 + (b - a - 1);
+  }
+  /// Starts the update at t_s: the pairs due (sorted by index, each once) are put in due_out;
+  /// a body that became free, or whose velocity left its slack, brings every pair of it.
+  /// Pairs that are not active are included; the caller skips them. At an output time, the
+  /// pairs skipped inside their zones are due too.
+  void collect_due(double t_s, const std::vector<Vec3>& pos_m, const std::vector<Vec3>& vel_mps,
+                   const std::vector<char>& free, bool output_time, std::vector<int>& due_out);
+  /// A pair was checked at t_s and is next due at t_next_s (t_s: at the next update);
+  /// in_zone: skipped inside its zone (due at output times too).
+  void schedule(int pair, double t_s, double t_next_s, bool in_zone);
+  /// The slack of a body now, m/s.
+  double slack_mps(int body) const { return slack_[static_cast<size_t>(body)]; }
+  /// Bodies kicked (references retaken) so far.
+  long long kicks() const { return kicks_; }
+
+ private:
+  int n_ = 0;
+  std::vector<Vec3> v_ref_;
+  std::vector<double> slack_;
+  std::vector<char> free_prev_;
+  double tidal_per_s2_ = 0.0;
+  // pairs skipped inside their zones since the last output time
+  std::vector<int> in_zone_;
+  bool started_ = false;
+  // pairs checked at every update
+  std::vector<int> near_, near_next_;
+  // far pairs by due time; an entry is current when its time is the pair's t_next_
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> far_;
+  std::vector<double> t_next_;
+  std::vector<double> t_marked_;
+  long long kicks_ = 0;
+};
+
+}  // namespace mast
