@@ -7,20 +7,16 @@
 
 #include <string>
 
+#include "scenario/loader_checks.hpp"
+
 #include "scenario/read_sections.hpp"
 
 using namespace mast;
 using nlohmann::json;
 
-namespace {
-
-std::string at(const Diagnostics& d, const std::string& path) {
-  for (const Diagnostic& x : d.items())
-    if (x.path == path) return x.message;
-  return "";
+static std::string at(const Diagnostics& d, const std::string& path) {
+  return test::message_at(d.items(), path);
 }
-
-}  // namespace
 
 TEST_CASE("parse_document: a good document as nlohmann reads it") {
   const std::string text = R"({"a": [1, {"b": true}, "x"], "c": {"d": -2.5e3}, "e": null})";

@@ -8,19 +8,14 @@
 #include <cstdint>
 #include <string>
 
+#include "scenario/loader_checks.hpp"
+
 using namespace mast;
 using nlohmann::json;
 
-namespace {
-
-// the message recorded at path, or "" when there is none
-std::string at(const Diagnostics& d, const std::string& path) {
-  for (const Diagnostic& x : d.items())
-    if (x.path == path) return x.message;
-  return "";
+static std::string at(const Diagnostics& d, const std::string& path) {
+  return test::message_at(d.items(), path);
 }
-
-}  // namespace
 
 TEST_CASE("JsonObject: typed reads of good values record nothing") {
   const json j = json::parse(R"({"n": 2.5, "i": -7, "s": "x", "b": false, "v": [1, 2, 3],

@@ -29,6 +29,13 @@ inline std::shared_ptr<const Scenario> load_text_ok(const std::string& text) {
   return r.scenario;
 }
 
+/// The first message recorded at exactly this path, or "" when there is none.
+inline std::string message_at(const std::vector<Diagnostic>& ds, const std::string& path) {
+  for (const Diagnostic& d : ds)
+    if (d.path == path) return d.message;
+  return "";
+}
+
 /// True when an error at exactly this path contains the fragment.
 inline bool has_error(const LoadResult& r, const std::string& path, const std::string& fragment) {
   for (const auto& d : r.errors)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "scenario/load_scenario.hpp"
+#include "scenario/loader_checks.hpp"
 
 using namespace mast;
 
@@ -18,12 +19,7 @@ std::shared_ptr<const Scenario> shipped(const char* name) {
   return r.scenario;
 }
 
-// the first diagnostic at path, or "" when there is none
-std::string message_at(const std::vector<Diagnostic>& ds, const std::string& path) {
-  for (const Diagnostic& d : ds)
-    if (d.path == path) return d.message;
-  return "";
-}
+using test::message_at;
 
 }  // namespace
 
