@@ -8,13 +8,14 @@ OUT ?= out/$(basename $(notdir $(SCENARIO)))
 # Debian 12 packages the build needs (checked with dpkg, installed only when missing).
 DEB_PKGS := build-essential cmake pkg-config libode-dev libeigen3-dev libccd-dev \
             nlohmann-json3-dev doctest-dev libjs-three libjs-chart.js libnlopt-dev libopenmpi-dev openmpi-bin \
-            python3-numpy python3-pip python3-setuptools python3-wheel
+            python3-numpy python3-pip python3-setuptools python3-wheel python3-scipy
 # (python3-numpy: the Python module's arrays (bindings_c/python, optional there, tested with it);
-# python3-pip, -setuptools, -wheel: `pip install bindings_c/python` offline, tested by make test)
+# python3-pip, -setuptools, -wheel: `pip install bindings_c/python` offline, tested by make test;
+# python3-scipy: the independent DOP853 propagation of make bench-free-bodies)
 # what `make test-browser` needs on top (headless Chromium opens the reports)
 BROWSER_PKGS := chromium python3
 
-.PHONY: all deps configure build test test-asan test-tsan test-browser fuzz run bench bench-quick bench-rideshare clean
+.PHONY: all deps configure build test test-asan test-tsan test-browser fuzz run bench bench-quick bench-rideshare bench-free-bodies clean
 
 all: build
 
@@ -115,6 +116,11 @@ bench: build
 # the rideshare of 50 and 150 payloads alone (issue 16); writes build/bench_rideshare.json
 bench-rideshare: build
 	$(BUILD_DIR)/mast_bench --only rideshare --out $(BUILD_DIR)/bench_rideshare.json
+
+# 21 free bodies under J3 for 6000 s against scipy's DOP853 (rtol 1e-13) on the same states
+# (issue 16): CPU times, their ratio, the largest position difference; build/bench_free_bodies.json
+bench-free-bodies: build
+	/usr/bin/python3 bench/free_bodies_scipy.py --mast $(BUILD_DIR)/mast --out $(BUILD_DIR)/bench_free_bodies.json
 
 # the same without the baseline and with shorter campaigns (~1 min); writes build/bench_quick.json
 bench-quick: build

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dynamics/hermite.hpp"
+
 namespace mast {
 
 ReferenceOrbit::ReferenceOrbit(GravityField gravity, double max_dt_s)
@@ -56,16 +58,20 @@ Vec3 ReferenceOrbit::position_at(double t) const {
   const Node& n1 = nodes_[i];
   const double h = n1.t_s - n0.t_s;
   const double s = (t - n0.t_s) / h;
-  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
-  // quintic Hermite basis (position, velocity, acceleration at both ends)
-  const double h0 = 1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5;
-  const double h1 = s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5;
-  const double h2 = 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5;
-  const double h3 = 10.0 * s3 - 15.0 * s4 + 6.0 * s5;
-  const double h4 = -4.0 * s3 + 7.0 * s4 - 3.0 * s5;
-  const double h5 = 0.5 * s3 - s4 + 0.5 * s5;
-  return h0 * n0.pos_m + h1 * h * n0.vel_mps + h2 * h * h * n0.acc_mps2 + h3 * n1.pos_m +
-         h4 * h * n1.vel_mps + h5 * h * h * n1.acc_mps2;
+  return quintic_hermite(n0.pos_m, n0.vel_mps, n0.acc_mps2, n1.pos_m, n1.vel_mps, n1.acc_mps2,
+                         h, s);
+}
+
+Vec3 ReferenceOrbit::velocity_at(double t) const {
+  if (nodes_.size() == 1 || t >= nodes_.back().t_s) return nodes_.back().vel_mps;
+  size_t i = 1;
+  while (i + 1 < nodes_.size() && nodes_[i].t_s < t) ++i;
+  const Node& n0 = nodes_[i - 1];
+  const Node& n1 = nodes_[i];
+  const double h = n1.t_s - n0.t_s;
+  const double s = (t - n0.t_s) / h;
+  return quintic_hermite_rate(n0.pos_m, n0.vel_mps, n0.acc_mps2, n1.pos_m, n1.vel_mps,
+                              n1.acc_mps2, h, s);
 }
 
 }  // namespace mast

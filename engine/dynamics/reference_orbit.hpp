@@ -28,6 +28,9 @@ class ReferenceOrbit {
   /// ECI position at a time inside the last advanced interval (quintic Hermite on the RK4
   /// nodes, error far below the RK4 error itself), m.
   Vec3 position_at(double t_s) const;
+  /// ECI velocity at a time inside the last advanced interval (the derivative of the same
+  /// Hermite), m/s.
+  Vec3 velocity_at(double t_s) const;
   const GravityField& gravity() const { return gravity_; }
 
  private:

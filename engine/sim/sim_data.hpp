@@ -8,7 +8,8 @@
 //   jointed    -- from t_sep - pre_separation_window_s: its own ODE body on a fixed joint
 //   released   -- from t_sep + t_act: joint destroyed, actuators push, a CubeSat slides on
 //                 its rail (ODE slider joint)
-//   free       -- actuators done and rail left: a free rigid body propagated with RK4
+//   free       -- actuators done and rail left: a free rigid body on its own clock (absolute
+//                 RK4 from node to node of its own grid, dense output between them)
 // The upper stage is in ODE only while some payload is jointed or released. Each hand-over
 // conserves linear and angular momentum.
 //
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "core/draw_engine.hpp"
+#include "dynamics/free_clock.hpp"
 #include "dynamics/free_flight.hpp"
 #include "dynamics/ode_world.hpp"
 #include "dynamics/reference_orbit.hpp"
@@ -98,6 +100,11 @@ struct Group {
   /// about its CoG, ECI, N m.
   Vec3 kick_force_eci_n = Vec3::Zero();
   Vec3 kick_torque_eci_nm = Vec3::Zero();
+  /// A free body's own clock (dynamics/free_clock.hpp): its absolute state at its nodes and
+  /// the dense output between them; `state` is then its value at the run's time. Off for the
+  /// upper composite, for a group in ODE and on the global clock (brute force, or
+  /// SimulationOptions::free_bodies_on_global_clock).
+  FreeClock clock;
 };
 
 /// A body's place: its group and its frame in the group's frame, and its own mass.

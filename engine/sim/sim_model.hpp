@@ -26,6 +26,10 @@ struct SimulationOptions {
   /// (sim/pair_schedule.hpp): the reference its tests and benchmarks compare with. The broad
   /// phase (GJK only for pairs within collision/near_distance_m) stays on.
   bool all_pairs_every_update = false;
+  /// Every free body propagated over every step of the run (RK4 in the relative frame, as
+  /// before the free bodies' own clocks, dynamics/free_clock.hpp): the reference that their
+  /// tests and benchmarks compare with. Brute force implies it.
+  bool free_bodies_on_global_clock = false;
 };
 
 /// The model of a run as the stages see it.

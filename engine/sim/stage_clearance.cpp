@@ -19,34 +19,46 @@ namespace {
 bool refine_step(const SimModel& m, const SimData& d, const StepRecord& rec, double t_end, int a,
                  int b, double& best, double& t_min) {
   const int ga = d.bodies[a].group, gb = d.bodies[b].group;
-  // (a prescribed upper stage is not re-propagated: the step's end value stands)
-  if (rec.had_ode || (m.options.host_driven && (ga == 0 || gb == 0)) ||
-      ga >= static_cast<int>(rec.start_states.size()) ||
-      gb >= static_cast<int>(rec.start_states.size()) ||
-      rec.body_group.size() != d.bodies.size())
-    return false;
-  // the two groups hold the same bodies as then (a hand-over since changes a group's mass
-  // properties, hence where its bodies are)
-  for (size_t body = 0; body < d.bodies.size(); ++body) {
-    const int then = rec.body_group[body], now = d.bodies[body].group;
-    if ((then == ga || now == ga || then == gb || now == gb) && then != now) return false;
-  }
   const double t0 = rec.t0_s, span = t_end - t0;
   if (!(span > 0.0)) return false;
+  // a free body on its own clock is where its dense output says (whatever else was in ODE);
+  // another group is re-simulated from the step record
+  const auto clocked = [&](int gi) {
+    return on_own_clock(m, d, gi) && free_clock_covers(d.groups[gi].clock, t0);
+  };
+  const bool ca = clocked(ga), cb = clocked(gb);
+  const auto replayable = [&](int gi) {
+    // (a prescribed upper stage is not re-propagated: the step's end value stands)
+    if (rec.had_ode || (m.options.host_driven && gi == 0) ||
+        gi >= static_cast<int>(rec.start_states.size()) ||
+        rec.body_group.size() != d.bodies.size())
+      return false;
+    // the group holds the same bodies as then (a hand-over since changes a group's mass
+    // properties, hence where its bodies are)
+    for (size_t body = 0; body < d.bodies.size(); ++body) {
+      const int then = rec.body_group[body], now = d.bodies[body].group;
+      if ((then == gi || now == gi) && then != now) return false;
+    }
+    return true;
+  };
+  if ((!ca && !replayable(ga)) || (!cb && !replayable(gb))) return false;
   const int n = std::max(1, static_cast<int>(std::ceil(span / m.scenario.collision.refine_dt_s)));
   const double h = span / n;
   const double max_rot = m.scenario.sim.step.max_rotation_per_substep_rad;
-  RigidState sa = rec.start_states[static_cast<size_t>(ga)];
-  RigidState sb = rec.start_states[static_cast<size_t>(gb)];
+  RigidState sa = ca ? RigidState{} : rec.start_states[static_cast<size_t>(ga)];
+  RigidState sb = cb ? RigidState{} : rec.start_states[static_cast<size_t>(gb)];
   for (int i = 0; i <= n; ++i) {
     const double t = t0 + i * h;
-    if (i > 0) {
+    if (ca)
+      own_clock_state(d, ga, t, sa);
+    else if (i > 0)
       propagate_free_body(sa, d.groups[ga].inertial, d.ref, t - h, t, rec.loads[ga], max_rot);
-      if (gb != ga)
-        propagate_free_body(sb, d.groups[gb].inertial, d.ref, t - h, t, rec.loads[gb], max_rot);
-      else
-        sb = sa;
-    }
+    if (gb == ga)
+      sb = sa;
+    else if (cb)
+      own_clock_state(d, gb, t, sb);
+    else if (i > 0)
+      propagate_free_body(sb, d.groups[gb].inertial, d.ref, t - h, t, rec.loads[gb], max_rot);
     const double dist =
         d.clearance.surface_distance(a, b, body_kinematics(d, a, sa), body_kinematics(d, b, sb));
     if (dist < best) best = dist, t_min = t;

@@ -20,13 +20,21 @@ void add_force_at(OdeWorld& w, Group& g, const Vec3& f, const Vec3& p) {
 
 }  // namespace
 
+Vec3 drag_force_eci_n(const SimModel& m, const DragProperties& dp, const Vec3& r,
+                      const Vec3& v, double t_s) {
+  // F = -1/2 rho c_D S |v_rel| v_rel
+  const Scenario& sc = m.scenario;
+  const Vec3 v_rel = vel_wrt_atmosphere_eci_mps(r, v, sc.sim.gravity.earth.rotation_rate_radps);
+  const double rho = density_kgpm3(sc.sim.atmosphere, r, t_s);
+  return -0.5 * rho * dp.cd * dp.area_m2 * v_rel.norm() * v_rel;
+}
+
 void drag_loads(const SimModel& m, SimData& d, double t_s) {
-  // F = -1/2 rho c_D S |v_rel| v_rel at the step start, held over the step; an attached
-  // payload's drag is the upper composite's (its c_D S is the upper stage's)
+  // at the step start, held over the step; an attached payload's drag is the upper
+  // composite's (its c_D S is the upper stage's)
   const Scenario& sc = m.scenario;
   if (!sc.sim.drag) return;
   const CartesianState ref = d.ref.state();
-  const double w_earth = sc.sim.gravity.earth.rotation_rate_radps;
   const bool brute = m.options.brute_force;
   for (Group& g : d.groups) {
     if (g.members.empty()) continue;
@@ -37,12 +45,14 @@ void drag_loads(const SimModel& m, SimData& d, double t_s) {
       g.drag_eci_n.setZero();
       continue;
     }
+    // a free body on its own clock: the drag of its node step (free_flight)
+    if (g.clock.on) {
+      g.drag_eci_n = g.clock.cur.loads.force_eci_n;
+      continue;
+    }
     const RigidState& gs = brute && lead == 0 ? d.stack.state : g.state;
     const DragProperties& dp = lead == 0 ? sc.upper_stage.drag : sc.payloads[lead - 1].drag;
-    const Vec3 r = ref.pos_m + gs.pos_m;
-    const Vec3 v_rel = vel_wrt_atmosphere_eci_mps(r, ref.vel_mps + gs.vel_mps, w_earth);
-    const double rho = density_kgpm3(sc.sim.atmosphere, r, t_s);
-    g.drag_eci_n = -0.5 * rho * dp.cd * dp.area_m2 * v_rel.norm() * v_rel;
+    g.drag_eci_n = drag_force_eci_n(m, dp, ref.pos_m + gs.pos_m, ref.vel_mps + gs.vel_mps, t_s);
   }
 }
 

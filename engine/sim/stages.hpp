@@ -7,7 +7,8 @@
 //   stage_forces.cpp       drag, host loads; the held loads and gravity onto the ODE bodies
 //   stage_actuators.cpp    the separation springs' kicks
 //   stage_ode.cpp          one ODE step of the constrained bodies; joint loads
-//   stage_free_flight.cpp  RK4 free flight of the groups outside ODE
+//   stage_free_flight.cpp  the groups outside ODE: the composite (RK4 over the step), each
+//                          free body on its own clock (nodes of its own grid, dense output)
 //   stage_handovers.cpp    rail exits, due actions, releases, bodies leaving ODE
 //   stage_clearance.cpp    pair distances, collision flags, fly-by refinement
 //   stage_checks.cpp       runaway and non-finite states; re-centring the relative frame
@@ -45,8 +46,12 @@ double aocs_next_tick_s(const SimModel& m, const SimData& d);
 void aocs_after_step(const SimModel& m, SimData& d, double t0_s, double t1_s);
 
 // --- forces ------------------------------------------------------------------------------
-/// Drag on every group at the step start, held over the step.
+/// Drag on every group at the step start, held over the step (a free body on its own clock:
+/// the drag held over its node step, computed at the node).
 void drag_loads(const SimModel& m, SimData& d, double t_s);
+/// The drag force at an absolute position and velocity (ECI) at t_s on a body with dp, N.
+Vec3 drag_force_eci_n(const SimModel& m, const DragProperties& dp, const Vec3& pos_eci_m,
+                      const Vec3& vel_eci_mps, double t_s);
 /// The host's loads passed to the groups, and the step record (for the fly-by refinement):
 /// the groups' states at the step start and the loads held over the step. Clears the host's
 /// loads.
@@ -71,8 +76,15 @@ void ode_step(const SimModel& m, SimData& d, OdeWorld& w, double t0_s, double t1
 void record_joint_loads(const SimModel& m, SimData& d, const OdeWorld& w, double t_s);
 
 // --- free flight -------------------------------------------------------------------------
-/// Propagates every group outside ODE over [t0_s, t1_s] (the reference already advanced).
+/// Propagates every group outside ODE over [t0_s, t1_s] (the reference already advanced): the
+/// upper composite by RK4 over the step; a free body's clock on to t1_s (whole node steps of
+/// its own grid) and its state at t1_s from the dense output.
 void free_flight(const SimModel& m, SimData& d, double t0_s, double t1_s);
+/// Whether group gi is a free body on its own clock in this run.
+bool on_own_clock(const SimModel& m, const SimData& d, int gi);
+/// A free body's state at t_s (relative frame) from its clock; false when the clock does not
+/// cover t_s.
+bool own_clock_state(const SimData& d, int gi, double t_s, RigidState& out);
 
 // --- hand-overs --------------------------------------------------------------------------
 /// CubeSats that have travelled their rail leave the slider joint (exit time interpolated).
