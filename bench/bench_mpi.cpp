@@ -8,7 +8,9 @@
 //                                   without its joint window, cut to 1.2 s (cheap runs: what
 //                                   MPI adds per run stands out above the noise)
 //   mc_memory_N                     single_separation (no joint window), --threads 2, N runs
-//                                   up to 100,000: the peak RSS of the campaign
+//                                   up to 100,000: the peak RSS of the campaign, then of its
+//                                   summary alone (--resume of the finished campaign), and the
+//                                   bytes per run that each grows by from 1,000 runs to N
 // mast_bench --only campaigns runs these alone (build/bench_campaigns.json).
 
 #include <sys/resource.h>
@@ -195,13 +197,18 @@ ojson mast_bench_campaign_cases(bool quick) {
   std::printf("MPI cases skipped: this build has no MPI\n");
 #endif
 
-  // memory against the number of runs
+  // memory against the number of runs: the campaign, then its summary alone (--resume of the
+  // finished campaign reads runs.csv and writes mc_summary.json, nothing else)
   ojson memory = ojson::array();
   for (long n : quick ? std::vector<long>{1000, 10000} : std::vector<long>{1000, 10000, 100000}) {
-    const Measured m = measure("exec " + mast + " mc " + q((tmp / "single_no_window.json").string()) +
-                               " --runs " + std::to_string(n) + " --threads 2 --quiet --out " +
-                               dir("mem" + std::to_string(n)));
+    const std::string cmd = "exec " + mast + " mc " + q((tmp / "single_no_window.json").string()) +
+                            " --runs " + std::to_string(n) + " --threads 2 --quiet --out " +
+                            dir("mem" + std::to_string(n));
+    const Measured m = measure(cmd);
     ojson c = figures("mc_memory_" + std::to_string(n), n, m);
+    const Measured summary = measure(cmd + " --resume");
+    c["summary_only_peak_rss_kb"] = summary.max_rss_kb;
+    c["summary_only_cpu_s"] = summary.cpu_s;
     // the parent's RSS at 10 %, 20 %, ... 90 % of the campaign's samples and its peak: the
     // runs, then the summary at the end (which holds the runs' summary columns)
     ojson at = ojson::array();
@@ -211,10 +218,27 @@ ojson mast_bench_campaign_cases(bool quick) {
     c["parent_peak_rss_kb"] =
         m.rss_kb.empty() ? 0 : *std::max_element(m.rss_kb.begin(), m.rss_kb.end());
     add(c);
-    std::printf("  parent RSS over the campaign (kB): %s\n", at.dump().c_str());
+    std::printf("  parent RSS over the campaign (kB): %s; the summary alone: peak %ld kB, %.2f s CPU\n",
+                at.dump().c_str(), summary.max_rss_kb, summary.cpu_s);
     memory.push_back(c);
   }
   out["memory"] = memory;
+  // flat: the bytes per run that the peaks grow by from the fewest runs to the most
+  if (memory.size() >= 2) {
+    const ojson& a = memory.front();
+    const ojson& z = memory.back();
+    const double runs = z["runs"].get<double>() - a["runs"].get<double>();
+    auto slope = [&](const char* key) {
+      return 1024.0 * (z[key].get<double>() - a[key].get<double>()) / runs;
+    };
+    out["memory_bytes_per_run_campaign_peak"] = slope("max_rss_kb");
+    out["memory_bytes_per_run_summary_only"] = slope("summary_only_peak_rss_kb");
+    std::printf("memory from %ld to %ld runs: the campaign's peak grows by %.1f bytes per run, the "
+                "summary's by %.1f\n",
+                a["runs"].get<long>(), z["runs"].get<long>(),
+                out["memory_bytes_per_run_campaign_peak"].get<double>(),
+                out["memory_bytes_per_run_summary_only"].get<double>());
+  }
   out["cases"] = cases;
   fs::remove_all(tmp);
   return out;

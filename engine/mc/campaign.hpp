@@ -99,7 +99,8 @@ struct CampaignInfo {
 /// Reads DIR/campaign.json; throws std::runtime_error.
 CampaignInfo read_campaign_info(const std::string& dir);
 
-/// mc_summary.json for a runs table (as numbers: read_runs_csv_numbers with summary_column): "status" complete (every run of the range is in the
+/// mc_summary.json for a runs table (as numbers: read_runs_csv_numbers with summary_column; each
+/// statistic reads one column at a time from its scratch file): "status" complete (every run of the range is in the
 /// table) or partial (an interrupted campaign; --resume completes it); runs done and failed; collision probability per kind with
 /// a 95% Clopper-Pearson interval (over the runs that did not fail numerically); the runs
 /// needed to claim p <= 0.27% at 95% with zero collisions; per-pair clearance statistics;

@@ -16,7 +16,7 @@ std::string campaign_json(const CampaignInfo& c);
 std::string join_fields(const std::vector<std::string>& f);
 
 /// The columns campaign_summary_json reads besides run, seed and status: the summary of a large
-/// campaign reads only these (read_runs_csv_numbers), 8 bytes per column and run.
+/// campaign reads only these (read_runs_csv_numbers: into a scratch file, one column at a time).
 bool summary_column(const std::string& name);
 
 }  // namespace mast

@@ -32,7 +32,7 @@ std::int64_t count_status(const RunsNumbers& t, McStatus status) {
 std::int64_t column_total(const RunsNumbers& t, long c) {
   std::int64_t n = 0;
   if (c < 0) return n;
-  for (double x : t.values[static_cast<size_t>(c)])
+  for (double x : t.values(static_cast<size_t>(c)))
     if (std::isfinite(x)) n += std::llround(x);
   return n;
 }
@@ -67,6 +67,8 @@ bool summary_column(const std::string& name) {
          !ends_with(name, ".flags");
 }
 
+// Each statistic reads one column at a time from the table's scratch file (RunsNumbers::values),
+// so the summary holds a few columns of 8 bytes per run at once, never the whole table.
 std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info,
                                   const std::string& dir, const RequirementsSpec* req) {
   auto col = [&](const std::string& name) { return t.column(name); };
@@ -103,16 +105,14 @@ std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info
       {"growing_spheres", {"any_growing_spheres"}},
       {"any_collision", {"any_geometry", "any_constant_spheres", "any_growing_spheres"}}};
   for (const auto& [kind, cols] : kinds) {
-    std::int64_t k = 0;
-    std::vector<long> ci;
-    for (const std::string& c : cols)
-      if (col(c) >= 0) ci.push_back(col(c));
-    for (size_t r = 0; r < t.rows(); ++r) {
-      if (t.failed(r)) continue;
-      bool hit = false;
-      for (long i : ci) hit = hit || t.at(r, static_cast<size_t>(i)) == 1.0;
-      k += hit;
+    std::vector<bool> hit(t.rows(), false);
+    for (const std::string& c : cols) {
+      if (col(c) < 0) continue;
+      const std::vector<double> v = t.values(static_cast<size_t>(col(c)));
+      for (size_t r = 0; r < t.rows(); ++r) hit[r] = hit[r] || v[r] == 1.0;
     }
+    std::int64_t k = 0;
+    for (size_t r = 0; r < t.rows(); ++r) k += !t.failed(r) && hit[r];
     const Interval iv = clopper_pearson(k, evaluated, kConfidence);
     prob[kind] = {{"runs", k},
                   {"of", evaluated},
@@ -129,19 +129,21 @@ std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info
                 {"met", evaluated >= runs_needed_zero_events(kClaimP, kConfidence) &&
                             prob["any_collision"]["runs"].get<std::int64_t>() == 0}};
 
-  // clearance per pair, and the worst runs
+  // clearance per pair, and the worst runs (the run's least clearance and its pair, 12 bytes
+  // per run, released before the requirements and the sensitivity)
   const std::string min_suffix = ".min_surface_m";
   std::vector<double> run_min(t.rows(), std::numeric_limits<double>::infinity());
-  std::vector<size_t> run_min_column(t.rows(), 0);  // the column of the run's closest pair
+  std::vector<std::uint32_t> run_min_column(t.rows(), 0);  // the column of the run's closest pair
   ojson pairs = ojson::array();
   for (size_t c = 0; c < t.header.size(); ++c) {
     if (!ends_with(t.header[c], min_suffix)) continue;
     const std::string pair = t.header[c].substr(0, t.header[c].size() - min_suffix.size());
+    const std::vector<double> column = t.values(c);
     std::vector<double> v;
     double worst = std::numeric_limits<double>::infinity();
     std::int64_t worst_run = -1;
     for (size_t r = 0; r < t.rows(); ++r) {
-      const double x = t.at(r, c);
+      const double x = column[r];
       if (!std::isfinite(x)) continue;
       v.push_back(x);
       if (x < worst) {
@@ -150,7 +152,7 @@ std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info
       }
       if (x < run_min[r]) {
         run_min[r] = x;
-        run_min_column[r] = c;
+        run_min_column[r] = static_cast<std::uint32_t>(c);
       }
     }
     if (v.empty()) continue;
@@ -169,28 +171,19 @@ std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info
     const std::string body = t.header[c].substr(0, t.header[c].size() - vel_suffix.size());
     const long ct = col(body + ".tip_off_dps");
     std::vector<double> v, w;
-    for (size_t r = 0; r < t.rows(); ++r) {
-      const double x = t.at(r, c);
+    for (double x : t.values(c))
       if (std::isfinite(x)) v.push_back(x);
-      if (ct >= 0) {
-        const double y = t.at(r, static_cast<size_t>(ct));
+    if (ct >= 0)
+      for (double y : t.values(static_cast<size_t>(ct)))
         if (std::isfinite(y)) w.push_back(y);
-      }
-    }
     seps.push_back({{"payload", body},
                     {"sep_vel_mps", stats_json(sample_stats(v), false)},
                     {"tip_off_dps", stats_json(sample_stats(w), false)}});
   }
   j["separations"] = seps;
 
-  std::vector<size_t> order;
-  for (size_t r = 0; r < t.rows(); ++r)
-    if (std::isfinite(run_min[r])) order.push_back(r);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return run_min[a] < run_min[b]; });
   ojson worst = ojson::array();
-  for (size_t i = 0; i < order.size() && i < kWorstRuns; ++i) {
-    const size_t r = order[i];
+  for (const size_t r : smallest_k(run_min, kWorstRuns)) {
     worst.push_back({{"run", t.run[r]},
                      {"min_surface_m", run_min[r]},
                      {"pair", t.header[run_min_column[r]].substr(
@@ -199,6 +192,8 @@ std::string campaign_summary_json(const RunsNumbers& t, const CampaignInfo& info
                      {"replay", "mast replay " + dir + " --run " + std::to_string(t.run[r])}});
   }
   j["worst_runs"] = worst;
+  std::vector<double>().swap(run_min);
+  std::vector<std::uint32_t>().swap(run_min_column);
   // the requirements over the runs (mc/requirement_stats.hpp)
   // and which dispersions drive them (mc/sensitivity.hpp)
   if (req) j["requirements"] = requirements_summary(t, *req, dir);

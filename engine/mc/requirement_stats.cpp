@@ -55,12 +55,6 @@ void add_probability(ojson& j, const Tally& t) {
   j["ci95_hi"] = iv.hi;
 }
 
-struct RunVerdict {
-  size_t row = 0;
-  double value = 0.0, margin = 0.0;
-  std::string where;
-};
-
 }  // namespace
 
 std::vector<RequirementMetric> requirement_metrics(const RunsNumbers& t) {
@@ -90,22 +84,26 @@ std::vector<RequirementMetric> requirement_metrics(const RunsNumbers& t) {
   return out;
 }
 
-double worst_value(const RequirementMetric& m, const RunsNumbers& t, size_t row, int* target) {
-  double worst = std::numeric_limits<double>::quiet_NaN();
-  int which = -1;
+std::vector<double> worst_values(const RequirementMetric& m, const RunsNumbers& t,
+                                 std::vector<int>* which) {
+  std::vector<double> worst(t.rows(), std::numeric_limits<double>::quiet_NaN());
+  if (which) which->assign(t.rows(), -1);
   for (size_t i = 0; i < m.columns.size(); ++i) {
-    const double x = t.at(row, m.columns[i]);
-    if (!std::isfinite(x)) continue;
-    // the first target wins a tie, as in evaluate_requirements
-    if (which < 0 || (m.lower_is_worse ? x < worst : x > worst)) {
-      worst = x;
-      which = static_cast<int>(i);
+    const std::vector<double> v = t.values(m.columns[i]);
+    for (size_t r = 0; r < t.rows(); ++r) {
+      if (!std::isfinite(v[r])) continue;
+      // NaN: nothing measured yet (the same test as take_if_worse's which < 0)
+      if (std::isnan(worst[r]) || (m.lower_is_worse ? v[r] < worst[r] : v[r] > worst[r])) {
+        worst[r] = v[r];
+        if (which) (*which)[r] = static_cast<int>(i);
+      }
     }
   }
-  if (target) *target = which;
   return worst;
 }
 
+// Each target's column is read once; the run's worst value over the targets is kept per run
+// (12 bytes), so a requirement holds a few numbers per run, not the table.
 ojson requirements_summary(const RunsNumbers& t, const RequirementsSpec& req, const std::string& dir) {
   const std::vector<RequirementMetric> metrics = requirement_metrics(t);
   std::vector<std::pair<std::string, double>> given;
@@ -114,9 +112,8 @@ ojson requirements_summary(const RunsNumbers& t, const RequirementsSpec& req, co
     given.emplace_back("min_separation_velocity_mps", *req.min_separation_velocity_mps);
   if (req.max_tip_off_rate_dps) given.emplace_back("max_tip_off_rate_dps", *req.max_tip_off_rate_dps);
 
-  std::vector<size_t> evaluated;
-  for (size_t r = 0; r < t.rows(); ++r)
-    if (!t.failed(r)) evaluated.push_back(r);
+  std::int64_t evaluated = 0;
+  for (size_t r = 0; r < t.rows(); ++r) evaluated += !t.failed(r);
   std::vector<bool> run_fails(t.rows(), false);
 
   ojson items = ojson::array();
@@ -130,16 +127,19 @@ ojson requirements_summary(const RunsNumbers& t, const RequirementsSpec& req, co
     item["limit"] = limit;
     item["unit"] = m ? m->unit : (name == "min_clearance_m" ? "m" : name == "max_tip_off_rate_dps" ? "deg/s" : "m/s");
     Tally all;
-    std::vector<Tally> per(m ? m->targets.size() : 0);
-    std::vector<RunVerdict> verdicts;
-    for (size_t r : evaluated) {
-      ++all.runs;
-      if (m == nullptr) continue;  // nothing measured: passes, as in a single run
-      auto margin_of = [&](double v) { return m->lower_is_worse ? v - limit : limit - v; };
-      for (size_t i = 0; i < m->columns.size(); ++i) {
-        const double x = t.at(r, m->columns[i]);
-        if (!std::isfinite(x)) continue;
-        Tally& pt = per[i];
+    all.runs = evaluated;  // nothing measured: passes, as in a single run
+    // per run of those evaluated: its worst value over the targets, which target gave it
+    std::vector<double> worst(t.rows(), std::numeric_limits<double>::quiet_NaN());
+    std::vector<int> which(t.rows(), -1);
+    ojson targets = ojson::array();
+    const double lim = limit;
+    auto margin_of = [&](double v) { return m->lower_is_worse ? v - lim : lim - v; };
+    for (size_t i = 0; m != nullptr && i < m->columns.size(); ++i) {
+      const std::vector<double> v = t.values(m->columns[i]);
+      Tally pt;
+      for (size_t r = 0; r < t.rows(); ++r) {
+        const double x = v[r];
+        if (t.failed(r) || !std::isfinite(x)) continue;
         const double mg = margin_of(x);
         ++pt.runs;
         pt.fail += mg < 0.0;
@@ -148,73 +148,74 @@ ojson requirements_summary(const RunsNumbers& t, const RequirementsSpec& req, co
           pt.worst_margin = mg;
           pt.worst_run = t.run[r];
         }
+        take_if_worse(*m, x, static_cast<int>(i), worst[r], which[r]);
       }
-      int which = -1;
-      const double v = worst_value(*m, t, r, &which);
-      if (which < 0) continue;
-      const double mg = margin_of(v);
+      if (pt.runs == 0) continue;
+      ojson j;
+      j["where"] = m->targets[i];
+      add_probability(j, pt);
+      j["margin"] = margin_stats(std::move(pt.margins));
+      j["run_of_min_margin"] = pt.worst_run;
+      targets.push_back(j);
+    }
+    // the run's margin (NaN: nothing measured), over the evaluated runs in run order
+    std::vector<double> margin(t.rows(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t r = 0; r < t.rows(); ++r) {
+      if (which[r] < 0) continue;
+      const double mg = margin_of(worst[r]);
+      margin[r] = mg;
       all.fail += mg < 0.0;
       if (mg < 0.0) run_fails[r] = true;
       all.margins.push_back(mg);
-      all.values.push_back(v);
-      verdicts.push_back({r, v, mg, m->targets[static_cast<size_t>(which)]});
+      all.values.push_back(worst[r]);
     }
     add_probability(item, all);
-    item["margin"] = margin_stats(all.margins);
+    item["margin"] = margin_stats(std::move(all.margins));
     ojson values = margin_stats(all.values);
     if (!all.values.empty()) {
       values["max"] = *std::max_element(all.values.begin(), all.values.end());
       if (!m->lower_is_worse) {
         // the worst tip-off is the largest: its high percentiles
-        std::vector<double> s = all.values;
-        std::sort(s.begin(), s.end());
-        values["p99"] = quantile_sorted(s, 0.99);
+        std::sort(all.values.begin(), all.values.end());
+        values["p99"] = quantile_sorted(all.values, 0.99);
       }
     }
+    std::vector<double>().swap(all.values);
     item["value"] = values;
-    std::stable_sort(verdicts.begin(), verdicts.end(),
-                     [](const RunVerdict& a, const RunVerdict& b) { return a.margin < b.margin; });
-    ojson worst = ojson::array();
-    for (size_t i = 0; i < verdicts.size() && i < kWorstRuns; ++i) {
-      const size_t row = verdicts[i].row;
-      worst.push_back({{"run", t.run[row]},
-                       {"value", verdicts[i].value},
-                       {"margin", verdicts[i].margin},
-                       {"where", verdicts[i].where},
-                       {"pass", verdicts[i].margin >= 0.0},
-                       {"status", mc_status_name(t.status[row])},
-                       {"replay", "mast replay " + dir + " --run " + std::to_string(t.run[row])}});
+    // the runs of least margin (ties in run order)
+    const std::vector<size_t> least = smallest_k(margin, kWorstRuns);
+    auto where = [&](size_t row) { return m->targets[static_cast<size_t>(which[row])]; };
+    ojson worst_runs = ojson::array();
+    for (const size_t row : least) {
+      worst_runs.push_back({{"run", t.run[row]},
+                            {"value", worst[row]},
+                            {"margin", margin[row]},
+                            {"where", where(row)},
+                            {"pass", margin[row] >= 0.0},
+                            {"status", mc_status_name(t.status[row])},
+                            {"replay", "mast replay " + dir + " --run " + std::to_string(t.run[row])}});
     }
-    item["worst_runs"] = worst;
-    ojson targets = ojson::array();
-    for (size_t i = 0; i < per.size(); ++i) {
-      if (per[i].runs == 0) continue;
-      ojson pt;
-      pt["where"] = m->targets[i];
-      add_probability(pt, per[i]);
-      pt["margin"] = margin_stats(per[i].margins);
-      pt["run_of_min_margin"] = per[i].worst_run;
-      targets.push_back(pt);
-    }
+    item["worst_runs"] = worst_runs;
     item["per_target"] = targets;
     if (all.fail > 0) {
-      const RunVerdict& w = verdicts.front();
+      const size_t w = least.front();
       const Interval iv = clopper_pearson(all.fail, all.runs, kConfidence);
       failed_lines.push_back(name + " failed in " + std::to_string(all.fail) + " of " +
                              std::to_string(all.runs) + " runs (p_fail " +
                              num(double(all.fail) / double(all.runs)) + ", 95% [" + num(iv.lo) +
-                             ", " + num(iv.hi) + "]; worst " + num(w.value) + " " + item["unit"].get<std::string>() +
-                             ", " + w.where + ", run " + std::to_string(t.run[w.row]) + ")");
+                             ", " + num(iv.hi) + "]; worst " + num(worst[w]) + " " + item["unit"].get<std::string>() +
+                             ", " + where(w) + ", run " + std::to_string(t.run[w]) + ")");
     }
     items.push_back(item);
   }
 
   ojson j;
-  j["evaluated_runs"] = evaluated.size();
-  j["not_evaluated_numerical_failures"] = t.rows() - evaluated.size();
+  const size_t n_evaluated = static_cast<size_t>(evaluated);
+  j["evaluated_runs"] = n_evaluated;
+  j["not_evaluated_numerical_failures"] = t.rows() - n_evaluated;
   Tally any;
-  any.runs = static_cast<std::int64_t>(evaluated.size());
-  for (size_t r : evaluated) any.fail += run_fails[r];
+  any.runs = evaluated;
+  for (size_t r = 0; r < t.rows(); ++r) any.fail += run_fails[r];
   ojson a;
   add_probability(a, any);
   j["any_requirement"] = a;
@@ -222,13 +223,13 @@ ojson requirements_summary(const RunsNumbers& t, const RequirementsSpec& req, co
   j["items"] = items;
   std::string verdict;
   const std::string failures =
-      t.rows() > evaluated.size()
-          ? " (" + std::to_string(t.rows() - evaluated.size()) +
+      t.rows() > n_evaluated
+          ? " (" + std::to_string(t.rows() - n_evaluated) +
                 " runs failed numerically and are not counted)"
           : "";
   if (given.empty()) {
     verdict = "no requirements set (/requirements): nothing to verify";
-  } else if (evaluated.empty()) {
+  } else if (evaluated == 0) {
     verdict = "requirements not verified: no run was evaluated" + failures;
   } else if (any.fail == 0) {
     const Interval iv = clopper_pearson(0, any.runs, kConfidence);
@@ -249,8 +250,11 @@ ojson close_approaches_json(const RunsNumbers& t, std::int64_t evaluated) {
   const long col = t.column("any_flyby");
   Tally f;
   f.runs = evaluated;
-  for (size_t r = 0; r < t.rows(); ++r)
-    if (col >= 0 && !t.failed(r) && t.at(r, static_cast<size_t>(col)) == 1.0) ++f.fail;
+  if (col >= 0) {
+    const std::vector<double> v = t.values(static_cast<size_t>(col));
+    for (size_t r = 0; r < t.rows(); ++r)
+      if (!t.failed(r) && v[r] == 1.0) ++f.fail;
+  }
   ojson fly;
   fly["runs"] = f.fail;
   fly["of"] = f.runs;

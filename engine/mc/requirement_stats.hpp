@@ -33,9 +33,21 @@ struct RequirementMetric {
 /// The three requirement metrics of a runs table (those with no column are left out).
 std::vector<RequirementMetric> requirement_metrics(const RunsNumbers& t);
 
-/// The worst value of a metric in row `row` over its targets (NaN when none was measured) and
-/// the target that gave it (index into targets, -1 for none).
-double worst_value(const RequirementMetric& m, const RunsNumbers& t, size_t row, int* target);
+/// Takes x, the value of target i in a row, as the row's worst so far when it is worse than
+/// `worst` (or the first measured: which < 0); the first target wins a tie, as in
+/// evaluate_requirements.
+inline void take_if_worse(const RequirementMetric& m, double x, int i, double& worst, int& which) {
+  if (which < 0 || (m.lower_is_worse ? x < worst : x > worst)) {
+    worst = x;
+    which = i;
+  }
+}
+
+/// The worst value of a metric in every row over its targets (NaN when none was measured) and,
+/// with which, the target that gave it (index into targets, -1 for none); reads the targets'
+/// columns one at a time.
+std::vector<double> worst_values(const RequirementMetric& m, const RunsNumbers& t,
+                                 std::vector<int>* which = nullptr);
 
 /// The requirements section of mc_summary.json: per requirement the limit, runs evaluated,
 /// passed and failed, p_fail with its 95% interval, value and margin statistics, the worst runs

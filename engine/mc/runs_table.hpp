@@ -37,7 +37,8 @@ RunsLayout runs_layout(const Scenario& sc);
 std::string runs_csv_header(const RunsLayout& l);
 
 /// How a campaign run ended.
-enum class McStatus { kOk, kCollision, kNumericalFailure };
+// one byte: a large campaign's summary holds one per run (mc/runs_numbers.hpp)
+enum class McStatus : std::uint8_t { kOk, kCollision, kNumericalFailure };
 const char* mc_status_name(McStatus s);
 
 /// One run's row and what the progress report needs.

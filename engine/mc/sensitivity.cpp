@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numeric>
 
 #include "mc/requirement_stats.hpp"
+#include "mc/scratch_file.hpp"
 #include "mc/statistics.hpp"
 
 namespace mast {
@@ -82,52 +82,83 @@ std::vector<size_t> draw_columns(const RunsNumbers& t) {
   return out;
 }
 
-// the ranks of the drawn values over the rows a metric measured (cached per set of rows: most
-// metrics are measured in every run)
+// the ranks of the drawn values over the rows a metric measured, in a scratch file: computed
+// for every drawn value at a set of rows' first use (most metrics are measured in every run, so
+// there is usually one), then read back one drawn value at a time
 class DrawRanks {
  public:
-  explicit DrawRanks(const std::vector<const std::vector<double>*>& drawn) : drawn_(drawn) {}
-  const std::vector<std::vector<double>>& under(const std::vector<bool>& mask) {
-    auto it = cache_.find(mask);
-    if (it != cache_.end()) return it->second;
-    std::vector<std::vector<double>> ranks;
-    for (const std::vector<double>* d : drawn_) {
-      std::vector<double> x;
-      for (size_t i = 0; i < mask.size(); ++i)
-        if (mask[i]) x.push_back((*d)[i]);
-      ranks.push_back(average_ranks(x));
-    }
-    return cache_.emplace(mask, std::move(ranks)).first->second;
+  DrawRanks(const RunsNumbers& t, const std::vector<size_t>& draws)
+      : t_(t), draws_(draws), file_(t.scratch_dir()) {}
+  // the ranks of drawn value d over the rows of mask (mask[r]: row r is in)
+  void get(const std::vector<bool>& mask, size_t d, std::vector<double>& out) {
+    const Set* set = nullptr;
+    for (const Set& s : sets_)
+      if (s.mask == mask) set = &s;
+    if (set == nullptr) set = &add(mask);
+    out.resize(set->n);
+    file_.read(set->offset + static_cast<std::uint64_t>(d) * set->n, out.data(), set->n);
   }
 
  private:
-  const std::vector<const std::vector<double>*>& drawn_;
-  std::map<std::vector<bool>, std::vector<std::vector<double>>> cache_;
+  struct Set {
+    std::vector<bool> mask;
+    size_t n = 0;
+    std::uint64_t offset = 0;  // in values: drawn value d's ranks at offset + d n
+  };
+  const Set& add(const std::vector<bool>& mask) {
+    Set s;
+    s.mask = mask;
+    s.n = static_cast<size_t>(std::count(mask.begin(), mask.end(), true));
+    s.offset = used_;
+    for (size_t d = 0; d < draws_.size(); ++d) {
+      std::vector<double> v = t_.values(draws_[d]);
+      size_t n = 0;  // the rows of mask, in place
+      for (size_t r = 0; r < mask.size(); ++r)
+        if (mask[r]) v[n++] = v[r];
+      v.resize(n);
+      const std::vector<double> ranks = average_ranks(v);
+      file_.write(s.offset + static_cast<std::uint64_t>(d) * s.n, ranks.data(), ranks.size());
+    }
+    used_ += static_cast<std::uint64_t>(draws_.size()) * s.n;
+    sets_.push_back(std::move(s));
+    return sets_.back();
+  }
+
+  const RunsNumbers& t_;
+  const std::vector<size_t>& draws_;
+  ScratchFile file_;
+  std::uint64_t used_ = 0;
+  std::vector<Set> sets_;
 };
 
-// the parameters' correlations with one metric (values per evaluated row, NaN: not measured),
-// sorted by |rho|, at most top
+// the parameters' correlations with one metric (a value per row, NaN: not measured), sorted by
+// |rho|, at most top; in[r]: row r did not fail and every drawn value of it is a number
 ojson correlate(const RunsNumbers& t, const std::vector<size_t>& draws, DrawRanks& ranks,
-                const std::vector<const std::vector<double>*>& drawn, const std::vector<double>& metric,
-                size_t top) {
+                const std::vector<bool>& in, const std::vector<double>& metric, size_t top) {
   struct Entry {
     size_t draw;
     RankCorrelation c;
   };
   // a drawn value is missing only in a run whose draws failed (which failed numerically)
   std::vector<bool> mask(metric.size());
-  std::vector<double> y;
-  for (size_t i = 0; i < metric.size(); ++i) {
-    bool ok = std::isfinite(metric[i]);
-    for (const std::vector<double>* d : drawn) ok = ok && std::isfinite((*d)[i]);
-    mask[i] = ok;
-    if (ok) y.push_back(metric[i]);
+  size_t n = 0;
+  for (size_t r = 0; r < metric.size(); ++r) {
+    mask[r] = in[r] && std::isfinite(metric[r]);
+    n += mask[r];
   }
-  const std::vector<double> ry = average_ranks(y);
-  const auto& rx = ranks.under(mask);
+  std::vector<double> ry;
+  {
+    std::vector<double> y;
+    y.reserve(n);
+    for (size_t r = 0; r < metric.size(); ++r)
+      if (mask[r]) y.push_back(metric[r]);
+    ry = average_ranks(y);
+  }
   std::vector<Entry> entries;
+  std::vector<double> rx;
   for (size_t d = 0; d < draws.size(); ++d) {
-    const RankCorrelation c = from_ranks(rx[d], ry);
+    ranks.get(mask, d, rx);
+    const RankCorrelation c = from_ranks(rx, ry);
     if (c.defined) entries.push_back({d, c});
   }
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
@@ -147,45 +178,33 @@ ojson correlate(const RunsNumbers& t, const std::vector<size_t>& draws, DrawRank
 
 }  // namespace
 
+// One column at a time: a metric's values and ranks, and one drawn value's ranks (from
+// DrawRanks' scratch file), so the summary holds a few numbers per run, not every drawn value.
 ojson sensitivity_summary(const RunsNumbers& t, size_t top_per_target) {
-  std::vector<size_t> rows;
-  for (size_t r = 0; r < t.rows(); ++r)
-    if (!t.failed(r)) rows.push_back(r);
   const std::vector<size_t> draws = draw_columns(t);
-  // the drawn values over those rows: the table's columns themselves when no run failed (a
-  // large campaign's summary holds its columns once)
-  std::vector<std::vector<double>> filtered;
-  std::vector<const std::vector<double>*> drawn;
-  for (size_t d = 0; d < draws.size(); ++d) {
-    if (rows.size() == t.rows()) {
-      drawn.push_back(&t.values[draws[d]]);
-      continue;
-    }
-    filtered.emplace_back(rows.size());
-    for (size_t i = 0; i < rows.size(); ++i) filtered.back()[i] = t.at(rows[i], draws[d]);
+  // the rows correlated: those that did not fail, with every drawn value a number
+  std::vector<bool> in(t.rows());
+  for (size_t r = 0; r < t.rows(); ++r) in[r] = !t.failed(r);
+  for (size_t d : draws) {
+    const std::vector<double> v = t.values(d);
+    for (size_t r = 0; r < t.rows(); ++r) in[r] = in[r] && std::isfinite(v[r]);
   }
-  for (const auto& f : filtered) drawn.push_back(&f);
 
-  DrawRanks ranks(drawn);
+  DrawRanks ranks(t, draws);
   ojson metrics = ojson::array();
   for (const RequirementMetric& m : requirement_metrics(t)) {
     // the run's worst value over the targets (what the requirement judges)
-    std::vector<double> worst(rows.size());
-    for (size_t i = 0; i < rows.size(); ++i) worst[i] = worst_value(m, t, rows[i], nullptr);
     metrics.push_back({{"metric", m.requirement},
                        {"target", "worst"},
-                       {"parameters", correlate(t, draws, ranks, drawn, worst, draws.size())}});
+                       {"parameters", correlate(t, draws, ranks, in, worst_values(m, t), draws.size())}});
     for (size_t k = 0; k < m.targets.size(); ++k) {
-      std::vector<double> v(rows.size());
+      const std::vector<double> v = t.values(m.columns[k]);
       size_t measured = 0;
-      for (size_t i = 0; i < rows.size(); ++i) {
-        v[i] = t.at(rows[i], m.columns[k]);
-        measured += std::isfinite(v[i]);
-      }
+      for (size_t r = 0; r < t.rows(); ++r) measured += !t.failed(r) && std::isfinite(v[r]);
       if (measured < 3) continue;
       metrics.push_back({{"metric", m.requirement},
                          {"target", m.targets[k]},
-                         {"parameters", correlate(t, draws, ranks, drawn, v, top_per_target)}});
+                         {"parameters", correlate(t, draws, ranks, in, v, top_per_target)}});
     }
   }
   ojson j;

@@ -85,6 +85,21 @@ double quantile_sorted(const std::vector<double>& s, double q) {
   return s[i] + (h - static_cast<double>(i)) * (s[i + 1] - s[i]);
 }
 
+std::vector<size_t> smallest_k(const std::vector<double>& keys, size_t k) {
+  std::vector<size_t> best;  // sorted by key, then position
+  if (k == 0) return best;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const double x = keys[i];
+    if (!std::isfinite(x) || (best.size() == k && !(x < keys[best.back()]))) continue;
+    // after the equal keys: they came first
+    const auto at = std::upper_bound(best.begin(), best.end(), x,
+                                     [&](double v, size_t j) { return v < keys[j]; });
+    best.insert(at, i);
+    if (best.size() > k) best.pop_back();
+  }
+  return best;
+}
+
 SampleStats sample_stats(std::vector<double> v) {
   SampleStats st;
   st.n = static_cast<std::int64_t>(v.size());

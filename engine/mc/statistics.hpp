@@ -2,6 +2,7 @@
 // Statistics of a Monte Carlo campaign: binomial confidence intervals (Clopper-Pearson, from
 // the regularized incomplete beta function) and sample statistics.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -33,5 +34,9 @@ struct SampleStats {
 SampleStats sample_stats(std::vector<double> values);
 /// The q-quantile (q in [0, 1]) of sorted values.
 double quantile_sorted(const std::vector<double>& sorted, double q);
+
+/// The positions of the k smallest finite keys, smallest first, equal keys in position order:
+/// the first k of a stable sort of the finite keys, in O(n k) time and O(k) memory.
+std::vector<size_t> smallest_k(const std::vector<double>& keys, size_t k);
 
 }  // namespace mast

@@ -1,6 +1,7 @@
 // runs.csv read as numbers (mc/runs_numbers.hpp): the kept columns' values exactly as written,
 // NaN for empty and non-numeric fields, a truncated or damaged last line dropped, a bad
-// status or run index an error naming the line.
+// status or run index an error naming the line; the columns read back from the scratch file's
+// blocks equal the text's values whatever the block size.
 
 #include <doctest/doctest.h>
 
@@ -35,20 +36,22 @@ TEST_CASE("runs numbers: values, NaN for empty fields, the kept columns only") {
   const long a = t.column("a.min_surface_m"), x = t.column("x");
   REQUIRE(a == 4);
   REQUIRE(x == 6);
-  CHECK(t.at(0, 4) == 0.1);  // 17 significant digits read back exactly
-  CHECK(t.at(0, 6) == -2.5e-7);
-  CHECK(std::isnan(t.at(1, 4)));  // empty
-  CHECK(std::isnan(t.at(1, 6)));  // not a number
-  CHECK(std::isnan(t.at(2, 6)));
-  CHECK(t.at(2, 4) == 1e300);
-  CHECK(std::isnan(t.at(0, 3)));  // the message is no number
+  CHECK(t.values(4)[0] == 0.1);  // 17 significant digits read back exactly
+  CHECK(t.values(6)[0] == -2.5e-7);
+  CHECK(std::isnan(t.values(4)[1]));  // empty
+  CHECK(std::isnan(t.values(6)[1]));  // not a number
+  CHECK(std::isnan(t.values(6)[2]));
+  CHECK(t.values(4)[2] == 1e300);
+  CHECK(std::isnan(t.values(3)[0]));  // the message is no number
   CHECK(t.column("nope") == -1);
+  CHECK(t.values(0).empty());  // run, seed and status are not in the scratch file
+  CHECK(t.values(7).empty());  // no such column
 
   // only what keep selects, besides run, seed and status
   const RunsNumbers k = read_runs_csv_numbers((dir / "r.csv").string(),
                                               [](const std::string& n) { return n == "x"; });
   CHECK(k.header == std::vector<std::string>{"run", "seed", "status", "x"});
-  CHECK(k.at(0, 3) == -2.5e-7);
+  CHECK(k.values(3)[0] == -2.5e-7);
 }
 
 TEST_CASE("runs numbers: truncated and damaged rows end the table; bad rows are errors") {
@@ -71,4 +74,44 @@ TEST_CASE("runs numbers: truncated and damaged rows end the table; bad rows are 
   CHECK_THROWS_WITH_AS(read_runs_csv_numbers((dir / "empty.csv").string(), keep_all),
                        doctest::Contains("no header"), std::runtime_error);
   CHECK_THROWS_AS(read_runs_csv_numbers((dir / "missing.csv").string(), keep_all), std::runtime_error);
+}
+
+TEST_CASE("runs numbers: columns read back across blocks, a short last block, nothing left on disk") {
+  const fs::path dir = test::fresh_dir("mc/runs_numbers_blocks");
+  // 23 rows of 4 numeric columns: value (row, column) = row * 10 + column + 0.25, with holes
+  std::string text = "run,seed,status,a,b,c,d\n";
+  for (int r = 0; r < 23; ++r) {
+    text += std::to_string(100 + r) + ",1," + (r % 5 == 4 ? "collision" : "ok");
+    for (int c = 0; c < 4; ++c)
+      text += "," + ((r + c) % 7 == 3 ? std::string() : std::to_string(r * 10 + c) + ".25");
+    text += "\n";
+  }
+  test::write_text(dir / "r.csv", text);
+  for (size_t block_rows : {size_t{1}, size_t{3}, size_t{5}, size_t{23}, size_t{40}, size_t{0}}) {
+    INFO("block_rows " << block_rows);
+    const RunsNumbers t = read_runs_csv_numbers((dir / "r.csv").string(), keep_all, block_rows);
+    REQUIRE(t.rows() == 23);
+    for (size_t c = 3; c < 7; ++c) {
+      const std::vector<double> v = t.values(c);
+      REQUIRE(v.size() == 23);
+      for (size_t r = 0; r < 23; ++r) {
+        if ((r + c - 3) % 7 == 3)
+          CHECK(std::isnan(v[r]));
+        else
+          CHECK(v[r] == static_cast<double>(r * 10 + (c - 3)) + 0.25);
+      }
+    }
+    CHECK(t.run[22] == 122);
+    CHECK(t.status[4] == McStatus::kCollision);
+    // only b and d kept: the layout has two columns
+    const RunsNumbers k = read_runs_csv_numbers(
+        (dir / "r.csv").string(), [](const std::string& n) { return n == "b" || n == "d"; },
+        block_rows);
+    CHECK(k.values(4)[20] == 203.25);
+    CHECK(k.values(3)[21] == 211.25);
+  }
+  // the scratch files were unlinked as soon as they were made: only r.csv is in the directory
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().filename() != "r.csv";
+  CHECK(files == 0);
 }

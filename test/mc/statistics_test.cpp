@@ -6,7 +6,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <cstdint>
 #include <vector>
 
@@ -56,4 +59,23 @@ TEST_CASE("statistics: quantiles interpolate between order statistics (type 7)")
   // beta_quantile inverts the incomplete beta function
   const double x = beta_quantile(0.3222004736, 3, 8);
   CHECK(x == doctest::Approx(0.2).epsilon(1e-8));
+}
+
+TEST_CASE("statistics: smallest_k is the first k of a stable sort of the finite keys") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // ties (the 2s and the 0.5s) keep their positions' order; NaN and inf are left out
+  const std::vector<double> keys{3, 2, nan, 0.5, 2, inf, -1, 0.5, 2, 7, -inf};
+  CHECK(smallest_k(keys, 4) == std::vector<size_t>{6, 3, 7, 1});
+  CHECK(smallest_k(keys, 5) == std::vector<size_t>{6, 3, 7, 1, 4});
+  CHECK(smallest_k(keys, 0).empty());
+  CHECK(smallest_k(keys, 100) == std::vector<size_t>{6, 3, 7, 1, 4, 8, 0, 9});
+  // against a stable sort, on keys with many ties
+  std::vector<double> many(500);
+  for (size_t i = 0; i < many.size(); ++i) many[i] = static_cast<double>((i * 7919) % 37);
+  std::vector<size_t> order(many.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return many[a] < many[b]; });
+  order.resize(10);
+  CHECK(smallest_k(many, 10) == order);
 }

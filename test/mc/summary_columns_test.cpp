@@ -1,5 +1,6 @@
 // The campaign summary reads only the columns it needs (read_runs_csv_columns): the same
-// mc_summary.json as from the whole table, a truncated last line dropped as read_runs_csv does.
+// mc_summary.json as from the whole table, whatever the scratch file's block size, a truncated
+// last line dropped as read_runs_csv does.
 
 #include <doctest/doctest.h>
 
@@ -51,6 +52,13 @@ TEST_CASE("campaign summary: from the summary's columns alone, equal to the whol
   CHECK(numbers.header == part.header);
   CHECK(numbers.complete_bytes == full.complete_bytes);
   CHECK(campaign_summary_json(numbers, info, "d") == expected);
+  // the same from a scratch file of blocks of 5 rows (the last one short) and of 1 row
+  for (size_t block_rows : {size_t{5}, size_t{1}}) {
+    const RunsNumbers blocks = read_runs_csv_numbers(runs, [](const std::string&) { return true; }, block_rows);
+    CHECK(campaign_summary_json(blocks, info, "d") == expected);
+    CHECK(campaign_summary_json(blocks, info, "d", &r.scenario->requirements) ==
+          campaign_summary_json(runs_numbers(full), info, "d", &r.scenario->requirements));
+  }
   CHECK(campaign_summary_json(runs_numbers(part), info, "d") == expected);
   // what run_campaign wrote is the same summary
   CHECK(test::read_text(dir / "c" / "mc_summary.json") ==
@@ -62,7 +70,7 @@ TEST_CASE("campaign summary: from the summary's columns alone, equal to the whol
     CHECK(mc_status_name(numbers.status[row]) == full.rows[row][2]);
     for (size_t c = 3; c < numbers.header.size(); ++c) {
       const std::string& f = full.rows[row][static_cast<size_t>(all_columns.column(numbers.header[c]))];
-      const double x = numbers.at(row, c);
+      const double x = numbers.values(c)[row];
       if (f.empty()) CHECK(std::isnan(x));
       else CHECK(x == std::strtod(f.c_str(), nullptr));
     }
