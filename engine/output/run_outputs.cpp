@@ -91,13 +91,15 @@ void TrajectoryCsvWriter::sample(const Simulation& sim) {
     const Quat& q = s.quat_body_to_eci;
     const Vec3 tq = i == 0 ? sim.aocs_torque_body_nm() : Vec3::Zero();
     const Vec3 f = i == 0 ? sim.thrust_eci_n() : Vec3::Zero();
-    std::fprintf(f_,
-                 "%.9g,%s,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f,%.9g,%.9g,%.9g,"
-                 "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                 sim.time_s(), csv_field(sim.body_name(i)).c_str(), s.pos_eci_m.x(),
-                 s.pos_eci_m.y(), s.pos_eci_m.z(), s.vel_eci_mps.x(), s.vel_eci_mps.y(),
-                 s.vel_eci_mps.z(), q.w(), q.x(), q.y(), q.z(), w.x(), w.y(), w.z(), tq.x(),
-                 tq.y(), tq.z(), f.x(), f.y(), f.z());
+    CsvLine& l = line_;
+    l.general(sim.time_s(), 9).sep().text(csv_field(sim.body_name(i)));
+    for (int k = 0; k < 3; ++k) l.sep().fixed(s.pos_eci_m[k], 6);
+    for (int k = 0; k < 3; ++k) l.sep().fixed(s.vel_eci_mps[k], 9);
+    l.sep().fixed(q.w(), 12).sep().fixed(q.x(), 12).sep().fixed(q.y(), 12).sep().fixed(q.z(), 12);
+    for (int k = 0; k < 3; ++k) l.sep().general(w[k], 9);
+    for (int k = 0; k < 3; ++k) l.sep().general(tq[k], 6);
+    for (int k = 0; k < 3; ++k) l.sep().general(f[k], 6);
+    l.sep('\n').write(f_);
     ++rows_;
   }
   check_written(f_, path_);
@@ -135,10 +137,10 @@ void PairsCsvWriter::sample(const Simulation& sim) {
   const double report = sim.scenario().collision.report_distance_m;
   for (const PairState& p : sim.clearance().pairs()) {
     if (!p.active || !(p.cog_distance_m < report)) continue;
-    std::fprintf(f_, "%.9g,%s,%s,%.6f,%.6f,%d,%.6f,%u\n", sim.time_s(),
-                 csv_field(sim.body_name(p.a)).c_str(), csv_field(sim.body_name(p.b)).c_str(),
-                 p.cog_distance_m, p.surface_distance_m, p.surface_exact ? 1 : 0, p.range_rate_mps,
-                 p.flags);
+    line_.general(sim.time_s(), 9).sep().text(csv_field(sim.body_name(p.a))).sep();
+    line_.text(csv_field(sim.body_name(p.b))).sep().fixed(p.cog_distance_m, 6).sep();
+    line_.fixed(p.surface_distance_m, 6).sep().integer(p.surface_exact ? 1 : 0).sep();
+    line_.fixed(p.range_rate_mps, 6).sep().integer(p.flags).sep('\n').write(f_);
   }
   check_written(f_, path_);
 }

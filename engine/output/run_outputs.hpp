@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "output/csv_line.hpp"
 #include "sim/simulation.hpp"
 
 namespace mast {
@@ -34,6 +35,7 @@ class TrajectoryCsvWriter {
   std::string path_;
   std::FILE* f_ = nullptr;
   std::int64_t rows_ = 0;
+  CsvLine line_;
 };
 
 /// Streams, at every sample, one row per monitored pair whose CoG distance is below the
@@ -55,6 +57,7 @@ class PairsCsvWriter {
  private:
   std::string path_;
   std::FILE* f_ = nullptr;
+  CsvLine line_;
 };
 
 /// How a run ended.

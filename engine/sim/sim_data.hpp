@@ -79,6 +79,15 @@ struct SeparationResult {
   double attachment_drift_m = 0.0;
 };
 
+/// The atmosphere's density along a group's path (drag, sim/stage_forces.cpp): sampled from the
+/// model at most every kDensitySample_s and extrapolated linearly from the last two samples in
+/// between (the density varies over minutes along an orbit; the model costs ~1 us a call).
+struct DensitySamples {
+  int n = 0;
+  double t0_s = 0.0, rho0_kgpm3 = 0.0, t1_s = 0.0, rho1_kgpm3 = 0.0;
+};
+constexpr double kDensitySample_s = 10.0;
+
 /// A set of bodies moving as one rigid body (the upper composite, or one free body).
 struct Group {
   /// members[0] is the lead: its body frame is the group frame.
@@ -94,8 +103,9 @@ struct Group {
   /// start, ECI axes.
   Vec3 ode_torque_eci = Vec3::Zero();
   Vec3 ode_spin_eci = Vec3::Zero();
-  /// Aerodynamic drag held over the step, ECI, N.
+  /// Aerodynamic drag held over the step, ECI, N, and the density samples it comes from.
   Vec3 drag_eci_n = Vec3::Zero();
+  DensitySamples density;
   /// The separation springs' forces on the group this ODE step, ECI, N, and their torque
   /// about its CoG, ECI, N m.
   Vec3 kick_force_eci_n = Vec3::Zero();

@@ -1,6 +1,7 @@
 // The forces stage: drag and the host's loads held over the step, and every held load (with
 // relative gravity) applied to the bodies hosted in ODE.
 
+#include <algorithm>
 #include <utility>
 
 #include "core/frames.hpp"
@@ -20,12 +21,35 @@ void add_force_at(OdeWorld& w, Group& g, const Vec3& f, const Vec3& p) {
 
 }  // namespace
 
-Vec3 drag_force_eci_n(const SimModel& m, const DragProperties& dp, const Vec3& r,
-                      const Vec3& v, double t_s) {
+namespace {
+
+double sampled_density(const SimModel& m, DensitySamples& s, const Vec3& r, double t) {
+  if (s.n == 0 || t >= s.t1_s + kDensitySample_s || t < s.t1_s) {
+    const double rho = density_kgpm3(m.scenario.sim.atmosphere, r, t);
+    if (s.n > 0 && t > s.t1_s) {
+      s.t0_s = s.t1_s;
+      s.rho0_kgpm3 = s.rho1_kgpm3;
+      s.n = 2;
+    } else {
+      s.n = 1;
+    }
+    s.t1_s = t;
+    s.rho1_kgpm3 = rho;
+    return rho;
+  }
+  if (s.n == 1) return s.rho1_kgpm3;
+  const double slope = (s.rho1_kgpm3 - s.rho0_kgpm3) / (s.t1_s - s.t0_s);
+  return std::max(0.0, s.rho1_kgpm3 + slope * (t - s.t1_s));
+}
+
+}  // namespace
+
+Vec3 drag_force_eci_n(const SimModel& m, const DragProperties& dp, DensitySamples& samples,
+                      const Vec3& r, const Vec3& v, double t_s) {
   // F = -1/2 rho c_D S |v_rel| v_rel
   const Scenario& sc = m.scenario;
   const Vec3 v_rel = vel_wrt_atmosphere_eci_mps(r, v, sc.sim.gravity.earth.rotation_rate_radps);
-  const double rho = density_kgpm3(sc.sim.atmosphere, r, t_s);
+  const double rho = sampled_density(m, samples, r, t_s);
   return -0.5 * rho * dp.cd * dp.area_m2 * v_rel.norm() * v_rel;
 }
 
@@ -52,7 +76,8 @@ void drag_loads(const SimModel& m, SimData& d, double t_s) {
     }
     const RigidState& gs = brute && lead == 0 ? d.stack.state : g.state;
     const DragProperties& dp = lead == 0 ? sc.upper_stage.drag : sc.payloads[lead - 1].drag;
-    g.drag_eci_n = drag_force_eci_n(m, dp, ref.pos_m + gs.pos_m, ref.vel_mps + gs.vel_mps, t_s);
+    g.drag_eci_n =
+        drag_force_eci_n(m, dp, g.density, ref.pos_m + gs.pos_m, ref.vel_mps + gs.vel_mps, t_s);
   }
 }
 

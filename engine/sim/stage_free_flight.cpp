@@ -29,11 +29,11 @@ RigidState relative_state(const FreeNode& n, const Vec3& ref_pos, const Vec3& re
   return s;
 }
 
-ExternalLoads node_loads(const SimModel& m, int lead, const FreeNode& n) {
+ExternalLoads node_loads(const SimModel& m, Group& g, const FreeNode& n) {
   ExternalLoads l;
   if (m.scenario.sim.drag)
-    l.force_eci_n = drag_force_eci_n(m, m.scenario.payloads[lead - 1].drag, n.pos_eci_m,
-                                     n.vel_eci_mps, n.t_s);
+    l.force_eci_n = drag_force_eci_n(m, m.scenario.payloads[g.members.front() - 1].drag,
+                                     g.density, n.pos_eci_m, n.vel_eci_mps, n.t_s);
   return l;
 }
 
@@ -52,7 +52,6 @@ void clock_step(const SimModel& m, Group& g, double t_next, const ExternalLoads&
 void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double t1) {
   Group& g = d.groups[static_cast<size_t>(gi)];
   FreeClock& c = g.clock;
-  const int lead = g.members.front();
   if (!c.on) {
     // the clock starts where the body is at the step's start: a degenerate interval there
     FreeNode n;
@@ -63,7 +62,7 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
     n.rate_body_radps = g.state.rate_body_radps;
     c = FreeClock{};
     c.on = true;
-    free_clock_propagate(n, t0, g.inertial, m.scenario.sim.gravity, node_loads(m, lead, n),
+    free_clock_propagate(n, t0, g.inertial, m.scenario.sim.gravity, node_loads(m, g, n),
                          m.scenario.sim.step.max_rotation_per_substep_rad, c.cur);
   }
   const long long before = c.substeps;
@@ -73,7 +72,7 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
     FreeNode n = free_clock_state(c, t0);
     c.cur.n1 = n;
     c.cur.n0 = n;
-    ExternalLoads l = node_loads(m, lead, n);
+    ExternalLoads l = node_loads(m, g, n);
     l.force_eci_n += host.force_eci_n;
     l.torque_body_nm += n.quat_body_to_eci.conjugate() * host.torque_body_nm;
     clock_step(m, g, t1, l);
@@ -83,7 +82,7 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
   while (c.cur.n1.t_s < t1) {
     const FreeNode& n = c.cur.n1;
     const double h = free_node_step_s(coarse, n.rate_body_radps.norm());
-    clock_step(m, g, next_node_time(n.t_s, h), node_loads(m, lead, n));
+    clock_step(m, g, next_node_time(n.t_s, h), node_loads(m, g, n));
   }
   d.substeps += c.substeps - before;
   g.state = relative_state(free_clock_state(c, t1), d.ref.state().pos_m, d.ref.state().vel_mps);

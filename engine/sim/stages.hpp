@@ -49,9 +49,11 @@ void aocs_after_step(const SimModel& m, SimData& d, double t0_s, double t1_s);
 /// Drag on every group at the step start, held over the step (a free body on its own clock:
 /// the drag held over its node step, computed at the node).
 void drag_loads(const SimModel& m, SimData& d, double t_s);
-/// The drag force at an absolute position and velocity (ECI) at t_s on a body with dp, N.
-Vec3 drag_force_eci_n(const SimModel& m, const DragProperties& dp, const Vec3& pos_eci_m,
-                      const Vec3& vel_eci_mps, double t_s);
+/// The drag force at an absolute position and velocity (ECI) at t_s on a body with dp, N,
+/// with the density from the group's samples (a new sample when the last is kDensitySample_s
+/// old, else extrapolated from the last two).
+Vec3 drag_force_eci_n(const SimModel& m, const DragProperties& dp, DensitySamples& samples,
+                      const Vec3& pos_eci_m, const Vec3& vel_eci_mps, double t_s);
 /// The host's loads passed to the groups, and the step record (for the fly-by refinement):
 /// the groups' states at the step start and the loads held over the step. Clears the host's
 /// loads.
