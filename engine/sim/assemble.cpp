@@ -82,6 +82,7 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
     Group g;
     g.members.push_back(b);
     d.bodies[b].group = static_cast<int>(d.groups.size());
+    d.bodies[b].alone = true;
     recompute_group_mass(d, g);
     const Vec3 rel_pos = lvlh_to_eci * f.pos_lvlh_m;
     g.state.pos_m = rel_pos;

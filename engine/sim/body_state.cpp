@@ -49,6 +49,9 @@ Vec3 world_point_velocity(const Group& g, const Vec3& p) {
 
 RigidState body_state_from(const SimData& d, int b, const RigidState& gs) {
   const BodySlot& slot = d.bodies[b];
+  // a free body: its frame and CoG are its group's (the general case below gives the same to
+  // the last bit or so: its CoG offset in the group is (m c) / m - c)
+  if (slot.alone) return gs;
   const Group& g = d.groups[slot.group];
   const Vec3 cog_in_group =
       slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;

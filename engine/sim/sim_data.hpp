@@ -122,6 +122,9 @@ struct BodySlot {
   int group = 0;
   Placement in_group;
   MassProperties own_mass;
+  /// Alone in its group with the group's frame (a free body): the body's state is the
+  /// group's.
+  bool alone = false;
 };
 
 /// One separation actuator of a released payload.
