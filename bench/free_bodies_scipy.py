@@ -7,15 +7,17 @@ The scenario (written by this script): an upper stage on the paper's Table 4 orb
 i = 98.696 deg) and 20 free payloads around it (5 to 400 m away in LVLH, 0.05 to 1 m/s, body
 rates 0 to 3 deg/s), J3, no drag, clearance monitoring on. MAST's run is timed as a process
 (user + system CPU of `mast run`, outputs included) and the scipy propagation as CPU time of
-this process (translation only: DOP853 does not integrate the attitude). The initial states
-for scipy are MAST's own trajectory.csv rows at t = 0; the positions are compared at every
-output time. The J3 acceleration here is written from the potential (and checked against
+this process (translation only: DOP853 does not integrate the attitude), and MAST through its
+C ABI as well (the Python module, in-process CPU of one run to the end, no outputs). The
+initial states for scipy are MAST's at t = 0 in full precision (through the C ABI: the 9
+decimals of trajectory.csv's velocities alone would move the bodies ~1e-5 m in 6000 s); the
+positions are compared every 60 s. The J3 acceleration here is written from the potential (and checked against
 its finite-difference gradient), not taken from MAST.
 
 Usage: bench/free_bodies_scipy.py --mast build/mast [--runs 5] [--out FILE.json]
+(MAST_LIBRARY=path/libmast.so if the module does not find build/libmast.so)
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -28,6 +30,10 @@ import time
 
 import numpy as np
 from scipy.integrate import solve_ivp
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bindings_c",
+                                "python"))
+import mast  # noqa: E402
 
 MU = 3.986004418e14
 RE = 6378137.0
@@ -107,16 +113,6 @@ def scenario():
         "payloads": payloads}
 
 
-def read_trajectory(path):
-    rows = {}
-    with open(path) as f:
-        for r in csv.DictReader(f):
-            rows.setdefault(float(r["t_s"]), {})[r["body"]] = (
-                [float(r["pos_eci_%s_m" % c]) for c in "xyz"],
-                [float(r["vel_eci_%s_mps" % c]) for c in "xyz"])
-    return rows
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--mast", default="build/mast")
@@ -135,9 +131,21 @@ def main():
                        check=True, stdout=subprocess.DEVNULL)
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         cpu.append((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
-    traj = read_trajectory(os.path.join(work, "out", "trajectory.csv"))
-    times = sorted(traj)
-    bodies = sorted(traj[0.0])
+    times = [60.0 * k for k in range(101)]
+    traj = {}
+    with mast.Sim.from_file(scen) as sim:
+        bodies = sim.body_names
+        for t in times:
+            if t > 0:
+                sim.advance_to(t)
+            traj[t] = {b: (list(sim.body_state(b)["pos_eci_m"]), list(sim.body_state(b)["vel_eci_mps"]))
+                       for b in bodies}
+    abi_cpu = []
+    for k in range(a.runs):
+        with mast.Sim.from_file(scen) as sim:
+            c0 = time.process_time()
+            sim.advance_to(times[-1])
+            abi_cpu.append(time.process_time() - c0)
     y0 = []
     for b in bodies:
         p, v = traj[0.0][b]
@@ -153,7 +161,7 @@ def main():
     for k in range(max(1, a.runs // 2)):
         c0 = time.process_time()
         sol = solve_ivp(rhs, (0.0, times[-1]), np.array(y0), method="DOP853", rtol=1e-13,
-                        atol=1e-6, t_eval=times)
+                        atol=1e-9, t_eval=times)
         scipy_cpu.append(time.process_time() - c0)
     if not sol.success:
         sys.exit("scipy: " + sol.message)
@@ -166,7 +174,9 @@ def main():
                 worst, worst_at = d, (b, t)
     mast_s = statistics.median(cpu)
     scipy_s = statistics.median(scipy_cpu)
+    abi_s = statistics.median(abi_cpu)
     res = {"bodies": n, "t_end_s": times[-1], "mast_cpu_s": mast_s, "mast_cpu_runs_s": cpu,
+           "mast_c_abi_cpu_s": abi_s, "speedup_c_abi": scipy_s / abi_s,
            "scipy_dop853_cpu_s": scipy_s, "scipy_rhs_evaluations": int(sol.nfev),
            "speedup": scipy_s / mast_s, "largest_position_difference_m": worst,
            "at": {"body": worst_at[0], "t_s": worst_at[1]} if worst_at else None}

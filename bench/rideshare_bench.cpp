@@ -52,10 +52,12 @@ struct Run {
   std::unique_ptr<Simulation> sim;
 };
 
-Run run_once(const std::shared_ptr<const Scenario>& sc, bool all_pairs) {
+Run run_once(const std::shared_ptr<const Scenario>& sc, bool all_pairs,
+             bool global_clock = false) {
   SimulationOptions o;
   o.record_joint_loads = false;
   o.all_pairs_every_update = all_pairs;
+  o.free_bodies_on_global_clock = global_clock;
   Run r;
   r.sim = std::make_unique<Simulation>(sc, o);
   const double c0 = cpu_s();
@@ -126,10 +128,19 @@ ojson rideshare_cases(int reps) {
         worst_far = std::max(worst_far, a[k].min_surface_m - b[k].min_surface_m);
       }
     }
+    // every free body over every run step (before the free bodies' own clocks)
+    const Run glob = run_once(sc[i], false, true);
+    double worst_clock = 0.0;
+    for (int body = 0; body < cal.sim->body_count(); ++body)
+      worst_clock = std::max(worst_clock, (cal.sim->body_state_eci(body).pos_eci_m -
+                                           glob.sim->body_state_eci(body).pos_eci_m)
+                                              .norm());
     std::printf("  rideshare_%d: calendar %.3f s CPU, every pair at every update %.3f s CPU; "
                 "%d pairs nearer than the report distance, their minima within %.3g m; flags "
-                "differ for %d pairs\n",
-                sizes[i], cal.cpu_s, ref.cpu_s, near, worst_near, flags_differ);
+                "differ for %d pairs; free bodies on the global clock %.3f s CPU (final "
+                "states within %.3g m of the own clocks')\n",
+                sizes[i], cal.cpu_s, ref.cpu_s, near, worst_near, flags_differ, glob.cpu_s,
+                worst_clock);
     ojson c = {{"case", "rideshare_" + std::to_string(sizes[i])},
                {"payloads", sizes[i]},
                {"t_end_s", sc[i]->sim.t_end_s},
@@ -143,7 +154,11 @@ ojson rideshare_cases(int reps) {
                  {"pairs_below_report_distance", near},
                  {"max_min_distance_delta_below_report_m", worst_near},
                  {"max_min_distance_rise_above_report_m", worst_far},
-                 {"pairs_with_other_flags", flags_differ}}}};
+                 {"pairs_with_other_flags", flags_differ}}},
+               {"free_bodies_on_global_clock",
+                {{"cpu_s", glob.cpu_s},
+                 {"figures", figures(*glob.sim)},
+                 {"max_final_position_delta_m", worst_clock}}}};
     out.push_back(c);
   }
   const double ratio = median(cpu[1]) / median(cpu[0]);
