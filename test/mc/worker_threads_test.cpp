@@ -86,16 +86,19 @@ TEST_CASE("worker threads: a cancel and a stop keep rows in run order; resume co
   CHECK(ref.compare(0, cut.size(), cut) == 0);
   CHECK(!fs::exists(root / "cancel" / "mc_summary.json"));
 
-  // a stop request after 6 rows (as SIGINT sets it): the runs in progress finish
+  // a stop request after 2 rows (as SIGINT sets it): the runs in progress finish. (The request
+  // is made from the parent's progress callback while the two threads go on: after 6 rows, a
+  // parent held off the core under load let them finish all 18 runs; after 2 they would have to
+  // run 16 more, ~50 times a run's length, before the parent sees the second row.)
   g_stop = 0;
   CampaignOptions s = options(root / "stop", 2, true);
   s.stop = &g_stop;
   s.progress = [](const CampaignProgress& p) {
-    if (p.done == 6) g_stop = 1;
+    if (p.done == 2) g_stop = 1;
   };
   const CampaignProgress ps = run_campaign(r.scenario, s);
   CHECK(ps.interrupted);
-  CHECK(ps.done >= 6);
+  CHECK(ps.done >= 2);
   CHECK(ps.done < 18);
   const std::string part = test::read_text(root / "stop" / "runs.csv");
   CHECK(ref.compare(0, part.size(), part) == 0);
