@@ -39,6 +39,8 @@ constexpr const char* kHelp =
     "  pairs.csv       monitored pairs below the report distance: CoG and surface distance,\n"
     "                  range rate, collision flags (1 geometry, 2 constant spheres, 4 growing\n"
     "                  spheres, 8 close fly-by)\n"
+    "  pair_samples.csv the clearance monitor's own samples of each pair within 60 s of\n"
+    "                  every minimum and flag (checks; minima located, refined, swept)\n"
     "  geometry.json   every body's shapes, CoG and collision-sphere radius (for mast report)\n"
     "Streamed files are written as NAME.part and renamed when the run ends; the others are\n"
     "written atomically. A DIR that holds outputs of a previous run is refused (exit 2).\n"

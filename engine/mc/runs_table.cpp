@@ -134,6 +134,7 @@ RunRow RunSimulator::run(const Scenario& nominal, std::uint64_t campaign_seed, s
     } else {
       SimulationOptions o;
       o.record_joint_loads = false;
+      o.record_pair_samples = false;
       sim_ = std::make_unique<Simulation>(sc, o);
     }
   } catch (const std::exception& e) {

@@ -135,6 +135,7 @@ WorstEvaluation evaluate_point(const SearchSpace& space, const MetricSpec& metri
   try {
     SimulationOptions o;
     o.record_joint_loads = false;
+    o.record_pair_samples = false;
     Simulation sim(r.scenario, o);
     sim.run_to_end();
     e.value = metric_value(sim, metric, &e.where);

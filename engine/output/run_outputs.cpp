@@ -1,8 +1,5 @@
 #include "output/run_outputs.hpp"
 
-#include "output/geometry_json.hpp"
-#include "output/reapproach_json.hpp"
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -15,6 +12,9 @@
 #include <stdexcept>
 
 #include "core/orbital_elements.hpp"
+#include "output/geometry_json.hpp"
+#include "output/pair_samples_csv.hpp"
+#include "output/reapproach_json.hpp"
 #include "sim/requirements.hpp"
 
 namespace mast {
@@ -383,6 +383,7 @@ void write_run_files(const std::string& dir, const Simulation& sim, const RunInf
   write_file_atomically((d / "events.csv").string(), events_csv(sim.scenario(), sim.events()));
   write_file_atomically((d / "separations.csv").string(), separations_csv(sim));
   write_file_atomically((d / "joint_loads.csv").string(), joint_loads_csv(sim));
+  write_file_atomically((d / "pair_samples.csv").string(), pair_samples_csv(sim));
   write_file_atomically((d / "summary.json").string(), summary_json(sim, info));
   write_file_atomically((d / "geometry.json").string(), geometry_json(sim));
 }

@@ -104,7 +104,8 @@ struct RunStreams {
 };
 
 /// A run's other outputs in dir, each written atomically: events.csv, separations.csv,
-/// joint_loads.csv, summary.json and geometry.json.
+/// joint_loads.csv, pair_samples.csv (output/pair_samples_csv.hpp), summary.json and
+/// geometry.json.
 void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info);
 
 /// summary.json of a run that failed before its first step (its state at t = 0 already

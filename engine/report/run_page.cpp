@@ -15,10 +15,11 @@
 
 #include "core/frames.hpp"
 #include "report/csv_reader.hpp"
-#include "report/reapproach_table.hpp"
 #include "report/hull.hpp"
 #include "report/io.hpp"
 #include "report/page_numbers.hpp"
+#include "report/pair_series.hpp"
+#include "report/reapproach_table.hpp"
 #include "report/report.hpp"
 #include "report/run_series.hpp"
 #include "report/trajectory_reader.hpp"
@@ -85,12 +86,6 @@ json shape_for_page(const json& s) {
   }
   return out;
 }
-
-struct PairSeries {
-  std::vector<double> t, cog, surf, rdot, dv, grow;
-  std::vector<int> exact;
-  std::vector<unsigned> flags;
-};
 
 }  // namespace
 
@@ -273,36 +268,9 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     return s + "]";
   };
 
-  // pair series from pairs.csv for the pairs of interest: flagged ones first, then the closest
-  const fs::path pairs_path = dir / "pairs.csv";
-  std::map<std::pair<std::size_t, std::size_t>, PairSeries> series;
-  if (fs::exists(pairs_path)) {
-    const CsvTable csv = read_csv(pairs_path.string());
-    const char* cols[] = {
-        "t_s",           "body_a",         "body_b", "cog_distance_m", "surface_distance_m",
-        "surface_exact", "range_rate_mps", "flags"};
-    int c[8];
-    for (int i = 0; i < 8; ++i) {
-      c[i] = csv.column(cols[i]);
-      if (c[i] < 0) throw std::runtime_error(pairs_path.string() + ": no column " + cols[i]);
-    }
-    for (std::size_t r = 0; r < csv.rows.size(); ++r) {
-      const auto& row = csv.rows[r];
-      auto f = [&](int k) {
-        return csv_number(row[static_cast<std::size_t>(c[k])], pairs_path.string(), r + 2, cols[k]);
-      };
-      const auto a = index.find(row[static_cast<std::size_t>(c[1])]);
-      const auto b = index.find(row[static_cast<std::size_t>(c[2])]);
-      if (a == index.end() || b == index.end()) continue;
-      PairSeries& s = series[{a->second, b->second}];
-      s.t.push_back(f(0));
-      s.cog.push_back(f(3));
-      s.surf.push_back(f(4));
-      s.exact.push_back(f(5) != 0.0 ? 1 : 0);
-      s.rdot.push_back(f(6));
-      s.flags.push_back(static_cast<unsigned>(f(7)));
-    }
-  }
+  // pair series (pairs.csv merged with the monitor's own samples, pair_samples.csv) for the
+  // pairs of interest: flagged ones first, then the closest
+  auto series = read_pair_series(dir.string(), index, tr);
   struct Interest {
     std::size_t a, b;
     int rank;
@@ -334,13 +302,8 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     if (it == series.end() || it->second.t.size() < 2) continue;
     PairSeries& s = it->second;
     const double t_active = num(*in.entry, "monitored_from_s", 0.0);
-    // relative speed from the trajectory samples at the same times, growing-sphere threshold
+    // the growing-sphere threshold
     for (std::size_t k = 0; k < s.t.size(); ++k) {
-      const auto pos = std::lower_bound(tr.t_s.begin(), tr.t_s.end(), s.t[k]);
-      const bool same = pos != tr.t_s.end() && *pos == s.t[k];
-      const auto ks = static_cast<std::size_t>(pos - tr.t_s.begin());
-      s.dv.push_back(same ? (tr.vel[in.a][ks] - tr.vel[in.b][ks]).norm()
-                          : std::numeric_limits<double>::quiet_NaN());
       const double t = s.t[k];
       auto age = [&](std::size_t body) {
         return (body == 0 || t < t_free[body]) ? t - t_active : t - t_free[body];
@@ -350,28 +313,7 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
                            : std::numeric_limits<double>::quiet_NaN());
     }
     // decimation of the series: keep the minima, the flag and exactness changes
-    std::vector<std::size_t> keep;
-    const auto min_s = std::min_element(s.surf.begin(), s.surf.end()) - s.surf.begin();
-    const auto min_c = std::min_element(s.cog.begin(), s.cog.end()) - s.cog.begin();
-    keep.push_back(static_cast<std::size_t>(min_s));
-    keep.push_back(static_cast<std::size_t>(min_c));
-    for (std::size_t k = 1; k < s.t.size(); ++k)
-      if (s.flags[k] != s.flags[k - 1] || s.exact[k] != s.exact[k - 1])
-        keep.push_back(k - 1), keep.push_back(k);
-    const auto kept =
-        decimate_indices(s.t.size(), keep, [&](std::size_t i, std::size_t k, std::size_t j) {
-          const double u = (s.t[k] - s.t[i]) / (s.t[j] - s.t[i]);
-          auto e = [&](const std::vector<double>& v, double tol) {
-            if (!std::isfinite(v[i]) || !std::isfinite(v[j]) || !std::isfinite(v[k]))
-              return std::isfinite(v[i]) == std::isfinite(v[k]) &&
-                             std::isfinite(v[j]) == std::isfinite(v[k])
-                         ? 0.0
-                         : 2.0;
-            return std::abs(v[i] + u * (v[j] - v[i]) - v[k]) / tol;
-          };
-          return std::max({e(s.surf, 0.002), e(s.cog, 0.002), e(s.rdot, 0.0005), e(s.dv, 0.0005),
-                           e(s.grow, 0.002)});
-        });
+    const auto kept = pair_series_kept(s);
     if (n_pairs) pairs_text += ',';
     ++n_pairs;
     pairs_text +=
@@ -388,7 +330,7 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
         pairs_text, "cog", kept, [&](std::size_t k) { return s.cog[k]; }, 5);
     pairs_text += ",";
     put_channel(
-        pairs_text, "surf", kept, [&](std::size_t k) { return s.surf[k]; }, 5);
+        pairs_text, "surf", kept, [&](std::size_t k) { return s.surf[k]; }, 6);
     pairs_text += ",";
     put_channel(
         pairs_text, "exact", kept, [&](std::size_t k) { return static_cast<double>(s.exact[k]); },
@@ -406,6 +348,9 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
     put_channel(
         pairs_text, "flags", kept, [&](std::size_t k) { return static_cast<double>(s.flags[k]); },
         0);
+    pairs_text += ",";
+    put_channel(
+        pairs_text, "kind", kept, [&](std::size_t k) { return static_cast<double>(s.kind[k]); }, 0);
     pairs_text += '}';
   }
   pairs_text += ']';

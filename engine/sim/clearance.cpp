@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -12,23 +13,50 @@ namespace mast {
 
 namespace {
 
-// raises a flag once, with its first time
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// raises a flag once, with its first time; the pair's samples are kept around it
 bool raise_flag(PairState& p, CollisionFlag f, double t_s) {
   if (p.flags & f) return false;
   p.flags |= f;
   p.t_flag_s[static_cast<int>(std::log2(static_cast<double>(f)))] = t_s;
+  p.samples.mark(t_s);
   return true;
 }
 
+// a minimum found between the checks (located, refined, swept): one of the pair's samples
+// when the pair is within the report distance
+void add_minimum_sample(PairState& p, PairSample s, PairSampleKind kind, double limit_m) {
+  if (!(s.cog_m < limit_m) && !(std::isnan(s.cog_m) && p.cog_distance_m < limit_m)) return;
+  s.kind = kind;
+  // the flags raised by then
+  s.flags = 0;
+  for (int bit = 0; bit < 4; ++bit)
+    if ((p.flags & (1u << bit)) && p.t_flag_s[bit] <= s.t_s) s.flags |= 1u << bit;
+  p.samples.add(s);
+}
+
 // a local minimum of the surface distance below the report distance: kept, and the pair's
-// minimum refined by it
-void track_reapproach(PairState& p, double t, double rel_speed_mps, double limit_m) {
+// minimum refined by it (then the located minimum is one of the pair's samples)
+void track_reapproach(PairState& p, double t, double rel_speed_mps, double limit_m,
+                      double sample_limit_m) {
   Reapproach r;
   if (!p.reapproach_tracker.add(t, p.surface_distance_m, p.surface_exact, rel_speed_mps, limit_m,
                                 &r))
     return;
   if (p.reapproaches.size() < kMaxReapproaches) p.reapproaches.push_back(r);
-  if (r.distance_m < p.min_surface_m) p.min_surface_m = r.distance_m, p.t_min_surface_s = r.t_s;
+  p.samples.mark(r.t_s);
+  if (r.distance_m < p.min_surface_m) {
+    p.min_surface_m = r.distance_m, p.t_min_surface_s = r.t_s;
+    PairSample s;
+    s.t_s = r.t_s;
+    s.surface_m = r.distance_m;
+    s.exact = r.exact;
+    s.cog_m = kNaN;
+    s.rel_speed_mps = r.rel_speed_mps;
+    s.range_rate_mps = kNaN;
+    add_minimum_sample(p, s, PairSampleKind::kLocated, sample_limit_m);
+  }
 }
 
 // a surface distance of the pair's fly-by encounter (sampled or refined) at t_s
@@ -168,7 +196,7 @@ void ClearanceMonitor::check_pair(int i, double t, const std::vector<BodyKinemat
   }
   p.surface_distance_m = d;
   if (d < p.min_surface_m) p.min_surface_m = d, p.t_min_surface_s = t;
-  track_reapproach(p, t, dv.norm(), spec_.report_distance_m);
+  track_reapproach(p, t, dv.norm(), spec_.report_distance_m, sample_limit_m());
 
   auto raise = [&](CollisionFlag f, double t_flag) { return raise_flag(p, f, t_flag); };
   if (p.surface_exact && d <= spec_.threshold_m && raise(kFlagGeometry, t)) {
@@ -197,6 +225,18 @@ void ClearanceMonitor::check_pair(int i, double t, const std::vector<BodyKinemat
     }
   }
   track_flyby(p, t, d, dc, rdot_prev, rdot, refine);
+  // the check itself, one of the pair's samples within the report distance
+  if (dc < sample_limit_m()) {
+    PairSample s;
+    s.t_s = t;
+    s.surface_m = d;
+    s.exact = p.surface_exact;
+    s.cog_m = dc;
+    s.rel_speed_mps = dv.norm();
+    s.range_rate_mps = rdot;
+    s.flags = p.flags;
+    p.samples.add(s);
+  }
   // conservative advancement: no contact sooner than (distance - threshold) / closing bound
   const double closing = dv.norm() + ka.rate_eci_radps.norm() * ga.radius_m +
                          kb.rate_eci_radps.norm() * gb.radius_m;
@@ -264,8 +304,13 @@ void ClearanceMonitor::track_flyby(PairState& p, double t, double d, double dc, 
     double t_min = p.sample_t_s[1], m = p.sample_m[1];
     if (refine) {
       double t_r = t_min;
-      const double r = refine(p.a, p.b, p.sample_t_s[0], t_r);
-      if (r < m) m = r, t_min = t_r;
+      PairSample at;
+      const double r = refine(p.a, p.b, p.sample_t_s[0], t_r, &at);
+      if (r < m) {
+        m = r, t_min = t_r;
+        p.samples.mark(t_r);
+        add_minimum_sample(p, at, PairSampleKind::kRefined, sample_limit_m());
+      }
     }
     note_encounter(p, m, t_min);
   }
@@ -286,9 +331,14 @@ void ClearanceMonitor::track_flyby(PairState& p, double t, double d, double dc, 
   if (rdot_prev < 0.0 && rdot >= 0.0 && close &&
       !(p.flags & (kFlagGeometry | kFlagConstantSpheres | kFlagGrowingSpheres))) {
     double t_min = t;
-    double refined = refine ? refine(p.a, p.b, t_prev_s_, t_min) : d;
+    PairSample at;
+    double refined = refine ? refine(p.a, p.b, t_prev_s_, t_min, &at) : d;
     if (!(refined < d)) refined = d, t_min = t;
     raise_flag(p, kFlagFlyby, t);
+    if (refined < d) {
+      p.samples.mark(t_min);
+      add_minimum_sample(p, at, PairSampleKind::kRefined, sample_limit_m());
+    }
     p.in_flyby = true;
     note_encounter(p, refined, t_min);
     if (p.encounter_min_m < p.flyby_min_m)
@@ -329,6 +379,17 @@ bool ClearanceMonitor::swept_check(PairState& p, const std::vector<BodyKinematic
   p.contact_rel_vel_mps = c.b.vel_mps - c.a.vel_mps;
   p.contact_distance_m = c.distance_m;
   if (c.distance_m < p.min_surface_m) p.min_surface_m = c.distance_m, p.t_min_surface_s = c.t_s;
+  // the contact is one of the pair's samples, and they are kept around it
+  p.samples.mark(c.t_s);
+  PairSample s;
+  s.t_s = c.t_s;
+  s.surface_m = c.distance_m;
+  s.exact = true;
+  s.cog_m = (c.b.cog_m - c.a.cog_m).norm();
+  s.rel_speed_mps = p.contact_rel_vel_mps.norm();
+  s.range_rate_mps =
+      s.cog_m > 0.0 ? (c.b.cog_m - c.a.cog_m).dot(p.contact_rel_vel_mps) / s.cog_m : 0.0;
+  add_minimum_sample(p, s, PairSampleKind::kSwept, sample_limit_m());
   return true;
 }
 

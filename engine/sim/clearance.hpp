@@ -12,6 +12,7 @@
 
 #include "geometry/shape.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/pair_samples.hpp"
 #include "sim/pair_schedule.hpp"
 #include "sim/reapproach.hpp"
 
@@ -112,6 +113,12 @@ struct PairState {
   /// order (sim/reapproach.hpp); at most kMaxReapproaches are kept.
   std::vector<Reapproach> reapproaches;
   ReapproachTracker reapproach_tracker;
+  /// The monitor's samples while the CoG distance is below collision/report_distance_m (the
+  /// checks, and the located, refined and swept minima), kept within +-kPairSampleWindowS of
+  /// every local minimum below the report distance and every flag rise, and the smallest
+  /// with the checks either side of it (sim/pair_samples.hpp): every value that set
+  /// min_surface_m within the report distance is one of them.
+  PairSampleLog samples;
 };
 
 /// Re-approaches kept per pair (a pair oscillating within the report distance for days has
@@ -120,8 +127,10 @@ constexpr size_t kMaxReapproaches = 2000;
 
 /// Re-simulates bodies a and b from t_from_s (the start of the last step or of the step before
 /// it) to now with a fine step; returns the minimum surface distance and sets its time (when
-/// it cannot, the distance now and its time).
-using FlybyRefiner = std::function<double(int a, int b, double t_from_s, double& t_min_s)>;
+/// it cannot, the distance now and its time), and fills at_min (when not null) with the pair's
+/// sample there (distances, relative speed and range rate; the flags are the caller's).
+using FlybyRefiner =
+    std::function<double(int a, int b, double t_from_s, double& t_min_s, PairSample* at_min)>;
 
 /// A pair the checks cannot decide (the swept test would not end): the run must stop.
 class PairCheckFailure : public std::runtime_error {
@@ -154,6 +163,8 @@ class ClearanceMonitor {
     max_step_s_ = max_step_s;
     tidal_per_s2_ = tidal_per_s2;
   }
+  /// Keep each pair's samples (PairState::samples); on by default, reset() keeps the setting.
+  void set_record_samples(bool on) { record_samples_ = on; }
   /// Pair checks made so far (the narrow phase runs in some of them).
   long long pair_checks() const { return pair_checks_; }
   /// Bodies whose velocity left its slack (every pair of theirs checked at once) so far.
@@ -175,6 +186,11 @@ class ClearanceMonitor {
   CollisionSpec spec_;
   std::vector<PairState> pairs_;
   bool scheduled() const { return broad_phase_ && std::isfinite(max_step_s_); }
+  // the CoG distance below which a pair's samples are kept (none when not recording)
+  double sample_limit_m() const {
+    return record_samples_ ? spec_.report_distance_m : -std::numeric_limits<double>::infinity();
+  }
+  bool record_samples_ = true;
   // one pair's check at t_s; a new geometric contact is appended to touched
   void check_pair(int pair, double t_s, const std::vector<BodyKinematics>& k,
                   const FlybyRefiner& refine, const Vec3& ref_pos, bool swept_ok,

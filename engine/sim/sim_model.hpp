@@ -10,6 +10,9 @@ namespace mast {
 struct SimulationOptions {
   /// Record joint loads (joint_loads()); a campaign switches them off.
   bool record_joint_loads = true;
+  /// Keep the clearance monitor's samples of each pair around its events (pair_samples.csv,
+  /// sim/pair_samples.hpp); a campaign switches them off.
+  bool record_pair_samples = true;
   /// The brute-force baseline (mast run --brute-force, issue 10): a fixed step of
   /// brute_force_dt_s throughout (no coast steps, no conservative advancement), every attached
   /// payload its own ODE body on its fixed joint from t = 0 (no composite), and every

@@ -13,11 +13,24 @@ namespace mast {
 
 namespace {
 
+// the pair's sample at these kinematics (the flags are the monitor's)
+void fill_sample(PairSample* s, double t, double dist, const BodyKinematics& ka,
+                 const BodyKinematics& kb) {
+  if (s == nullptr) return;
+  const Vec3 dr = kb.cog_m - ka.cog_m, dv = kb.vel_mps - ka.vel_mps;
+  s->t_s = t;
+  s->surface_m = dist;
+  s->exact = true;
+  s->cog_m = dr.norm();
+  s->rel_speed_mps = dv.norm();
+  s->range_rate_mps = s->cog_m > 0.0 ? dr.dot(dv) / s->cog_m : 0.0;
+}
+
 // re-simulates one recorded step for bodies a and b from its start to t_end_s with a fine step
-// (both outside ODE then, in the same groups as now); lowers best and sets t_min on a smaller
-// surface distance. False when the step cannot be re-simulated.
+// (both outside ODE then, in the same groups as now); lowers best and sets t_min (and *at) on a
+// smaller surface distance. False when the step cannot be re-simulated.
 bool refine_step(const SimModel& m, const SimData& d, const StepRecord& rec, double t_end, int a,
-                 int b, double& best, double& t_min) {
+                 int b, double& best, double& t_min, PairSample* at) {
   const int ga = d.bodies[a].group, gb = d.bodies[b].group;
   const double t0 = rec.t0_s, span = t_end - t0;
   if (!(span > 0.0)) return false;
@@ -59,15 +72,15 @@ bool refine_step(const SimModel& m, const SimData& d, const StepRecord& rec, dou
       own_clock_state(d, gb, t, sb);
     else if (i > 0)
       propagate_free_body(sb, d.groups[gb].inertial, d.ref, t - h, t, rec.loads[gb], max_rot);
-    const double dist =
-        d.clearance.surface_distance(a, b, body_kinematics(d, a, sa), body_kinematics(d, b, sb));
-    if (dist < best) best = dist, t_min = t;
+    const BodyKinematics ka = body_kinematics(d, a, sa), kb = body_kinematics(d, b, sb);
+    const double dist = d.clearance.surface_distance(a, b, ka, kb);
+    if (dist < best) best = dist, t_min = t, fill_sample(at, t, dist, ka, kb);
   }
   return true;
 }
 
-double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double t_from,
-                    double& t_min) {
+double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double t_from, double& t_min,
+                    PairSample* at) {
   // the distance now, then the last step re-simulated, and the step before it when the search
   // starts there
   t_min = d.t_s;
@@ -75,11 +88,12 @@ double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double t_
     return body_kinematics(d, body, d.groups[d.bodies[body].group].state);
   };
   double best = d.clearance.surface_distance(a, b, current(a), current(b));
+  fill_sample(at, t_min, best, current(a), current(b));
   const StepRecord& rec = d.step_record;
   const StepRecord& before = d.step_record_before;
-  refine_step(m, d, rec, d.t_s, a, b, best, t_min);
+  refine_step(m, d, rec, d.t_s, a, b, best, t_min, at);
   if (t_from < rec.t0_s && before.t0_s == t_from && !before.start_states.empty())
-    refine_step(m, d, before, rec.t0_s, a, b, best, t_min);
+    refine_step(m, d, before, rec.t0_s, a, b, best, t_min, at);
   return best;
 }
 
@@ -92,6 +106,7 @@ void update_clearance(const SimModel& m, SimData& d) {
   bool any_free = false;
   for (int b = 1; b < n && !any_free; ++b) any_free = d.payloads[b].phase == PayloadPhase::kFree;
   if (!any_free) return;
+  d.clearance.set_record_samples(m.options.record_pair_samples);
   std::vector<BodyKinematics>& k = d.kinematics_buf;
   k.resize(d.bodies.size());
   for (int b = 0; b < n; ++b) k[b] = body_kinematics(d, b, d.groups[d.bodies[b].group].state);
@@ -103,8 +118,8 @@ void update_clearance(const SimModel& m, SimData& d) {
   try {
     touched = d.clearance.update(
         d.t_s, k,
-        [&](int a, int b, double t_from, double& t_min) {
-          return refine_flyby(m, cd, a, b, t_from, t_min);
+        [&](int a, int b, double t_from, double& t_min, PairSample* at) {
+          return refine_flyby(m, cd, a, b, t_from, t_min, at);
         },
         d.ref.state().pos_m, d.t_s >= m.scenario.sim.t_end_s, output_time);
   } catch (const PairCheckFailure& e) {

@@ -228,12 +228,17 @@
     var thr = D.collision.threshold_m || 1e-3;
     R.chDist.data.datasets = [
       ds('surface distance (dashed: bounding-sphere gap)', xy(p.surf, pos), '#2563eb', {
-        segment: { borderDash: function (ctx) { return p.exact[ctx.p0DataIndex] && p.exact[ctx.p1DataIndex] ? undefined : [5, 4]; } }
+        segment: {
+          borderDash: function(ctx) {
+            return p.exact[ctx.p0DataIndex] && p.exact[ctx.p1DataIndex] ? undefined : [5, 4];
+          }
+        }
       }),
-      ds('CoG distance', xy(p.cog, pos), '#dc2626'),
-      ds('collision spheres: sum of radii', sphereSum, '#111827', { borderWidth: 2 }),
-      ds('growing spheres', xy(p.grow, pos), '#6b7280', { borderDash: [6, 3] }),
-      ds('contact threshold', [{ x: p.t[0], y: thr }, { x: tEnd, y: thr }], '#9ca3af', { borderDash: [2, 3], borderWidth: 1 })
+      ds('CoG distance', xy(p.cog, pos), '#dc2626', {spanGaps: true}),
+      ds('collision spheres: sum of radii', sphereSum, '#111827', {borderWidth: 2}),
+      ds('growing spheres', xy(p.grow, pos), '#6b7280', {borderDash: [6, 3]}),
+      ds('contact threshold', [{x: p.t[0], y: thr}, {x: tEnd, y: thr}], '#9ca3af',
+         {borderDash: [2, 3], borderWidth: 1})
     ];
     // the clearance monitor's minima (found at its own steps, between the output samples)
     var mins = [{ x: p.summary.t_min_surface_distance_s, y: pos(p.summary.min_surface_distance_m) }];
@@ -241,16 +246,32 @@
       mins.push({ x: p.summary.flyby_refined_time_s, y: pos(p.summary.flyby_refined_min_distance_m) });
     R.chDist.data.datasets.push(ds('minimum surface distance (clearance monitor)', mins, '#1e3a8a',
       { showLine: false, pointRadius: 5, pointStyle: 'triangle', borderColor: '#1e3a8a' }));
+    // the monitor's minima between its checks (pair_samples.csv): located (parabola), refined
+    // (re-simulated at refine_dt_s), swept (the contact); the surface curve passes through them
+    var between = [];
+    for (var k = 0; k < p.t.length; k++)
+      if (p.kind && p.kind[k]) between.push({x: p.t[k], y: pos(p.surf[k])});
+    if (between.length)
+      R.chDist.data.datasets.push(
+          ds('minima between checks (located, refined, swept)', between, '#0f766e',
+             {showLine: false, pointRadius: 3, pointStyle: 'circle'}));
     R.chDist.options.plugins.title.text = 'Distance ' + D.bodies[p.a].name + ' / ' + D.bodies[p.b].name;
     R.chDist.options.scales.y.min = floor;
     R.chVel.data.datasets = [
-      ds('|relative velocity| of the CoGs', xy(p.dv), '#7c3aed'),
-      ds('range rate (d/dt CoG distance)', xy(p.rdot), '#0d9488', { borderDash: [5, 3] })
+      ds('|relative velocity| of the CoGs', xy(p.dv), '#7c3aed', {spanGaps: true}),
+      ds('range rate (d/dt CoG distance)', xy(p.rdot), '#0d9488',
+         {borderDash: [5, 3], spanGaps: true})
     ];
     R.chFlag.data.datasets = [ds('collision flag', xy(p.flags, function (v) { return flagLevel(v); }), '#b91c1c', { stepped: true, borderWidth: 2 })];
     [R.chDist, R.chVel, R.chFlag].forEach(function (c) { c.update(); });
     var s = p.summary, ft = s.first_flag_time_s || {}, notes = [];
     notes.push('minimum surface distance ' + fmt(s.min_surface_distance_m, 5) + ' m at ' + fmtT(s.t_min_surface_distance_s) + ' s; minimum CoG distance ' + fmt(s.min_cog_distance_m, 4) + ' m at ' + fmtT(s.t_min_cog_distance_s) + ' s');
+    if (s.flyby_refined_min_distance_m !== undefined)
+      notes.push(
+          'fly-by refined minimum ' + fmt(s.flyby_refined_min_distance_m, 5) + ' m at ' +
+          fmtT(s.flyby_refined_time_s) + ' s');
+    notes.push(
+        'curves: pairs.csv at the output rate and, within 60 s of each minimum and flag, every check of the clearance monitor (pair_samples.csv)');
     for (var k in ft) notes.push(k.replace(/_/g, ' ') + ' flag at ' + fmtT(ft[k]) + ' s');
     if (s.contact_relative_velocity_mps) notes.push('contact relative velocity ' + vecStr(s.contact_relative_velocity_mps) + ' m/s');
     notes.push('collision spheres (radius about each CoG) ' + fmt(D.bodies[p.a].collision_radius_m, 3) + ' + ' + fmt(D.bodies[p.b].collision_radius_m, 3) + ' m, checked from ' + fmtT(p.t_spheres_from_s) + ' s');

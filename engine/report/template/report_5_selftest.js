@@ -51,6 +51,50 @@
         if (b[i].x0 < b[j].x1 && b[j].x0 < b[i].x1 && b[i].y0 < b[j].y1 && b[j].y0 < b[i].y1) n++;
     return n;
   }
+  // every pair's series has a sample within 5 ms of its reported minimum, of that distance
+  // (the page's 6 decimals), and the plot of the selected pair zoomed to "closest approach
+  // +-60 s" draws a surface curve there (more than two points), not only the marker
+  function pairMinimumCheck() {
+    var far = [], r = {pairs: D.pairs.length};
+    D.pairs.forEach(function(p) {
+      var tm = p.summary.t_min_surface_distance_s, dm = p.summary.min_surface_distance_m,
+          best = Infinity;
+      for (var k = 0; k < p.t.length; k++)
+        if (p.surf[k] !== null && Math.abs(p.surf[k] - dm) <= 1e-6 + 1e-6 * dm)
+          best = Math.min(best, Math.abs(p.t[k] - tm));
+      if (!(best <= 0.005))
+        far.push(
+            D.bodies[p.a].name + '/' + D.bodies[p.b].name +
+            (isFinite(best) ? ' ' + fmt(best, 3) + ' s off' : ' no sample of the minimum'));
+    });
+    r.without_minimum = far.slice(0, 12);
+    if (D.pairs.length) {
+      var keep = R.pair, p = D.pairs[R.pair];
+      $('zoom-min').click();
+      var tm = p.summary.t_min_surface_distance_s, x = R.chDist.scales.x;
+      r.selected = D.bodies[p.a].name + '/' + D.bodies[p.b].name;
+      r.zoom_s = [x.min, x.max];
+      r.curve_points_in_zoom =
+          R.chDist.data.datasets[0]
+              .data.filter(function(q) { return q.y !== null && q.x >= tm - 60 && q.x <= tm + 60; })
+              .length;
+      var near = R.chDist.data.datasets[0].data.filter(function(
+          q) { return Math.abs(q.x - tm) <= 0.005; });
+      r.curve_at_minimum =
+          near.length ? Math.min.apply(null, near.map(function(q) { return q.y; })) : null;
+      r.flyby_refined_m = p.summary.flyby_refined_min_distance_m === undefined ?
+          null :
+          p.summary.flyby_refined_min_distance_m;
+      r.summary_min_m = p.summary.min_surface_distance_m;
+      $('zoom-all').click();
+      selectPair(keep);
+      r.ok = far.length === 0 && r.curve_points_in_zoom > 2 && near.length > 0 &&
+          (r.flyby_refined_m === null || r.flyby_refined_m >= r.summary_min_m - 1e-9);
+    } else {
+      r.ok = true;
+    }
+    return r;
+  }
   // every histogram's tick labels differ from each other
   function histogramLabelsCheck() {
     var repeats = [];
@@ -96,6 +140,7 @@
         $('trails').checked = false;
         v.checks.framing = framingCheck();
         v.checks.run_plots = runPlotsCheck();
+        v.checks.pair_minimum = pairMinimumCheck();
         setCamera(hash.camera || 'iso', false);
         setTime(hash.t !== undefined ? parseFloat(hash.t) : t0);
       }
