@@ -3,7 +3,9 @@
 // `make bench-quick` (no brute-force baseline, shorter campaigns).
 //
 //   mast_bench [--quick] [--no-baseline] [--only campaigns] [--out FILE]
-//   mast_bench --worst-only [--worst-runs N] [--out FILE]   the worst-case comparison alone
+//   mast_bench --worst-only [--worst-runs N] [--worst-metric M] [--out FILE]   the worst-case
+//                            comparison alone (one metric with --worst-metric), merged into
+//                            FILE's worst_case_vs_mc
 //
 // Every case runs in a forked child process of its own, so that its peak RSS (getrusage:
 // RUSAGE_SELF for the process that runs it, RUSAGE_CHILDREN for its campaign workers) is its
@@ -482,6 +484,7 @@ int main(int argc, char** argv) {
   bool quick = false, baseline = true, worst_only = false, only_campaigns = false,
        only_rideshare = false;
   int worst_runs = 500;
+  std::vector<std::string> worst_metrics = {"max_tip_off_rate_dps", "min_clearance_m"};
   std::string out = MAST_SOURCE_DIR "/bench/results.json";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -496,6 +499,8 @@ int main(int argc, char** argv) {
       worst_only = true;
     } else if (a == "--worst-runs" && i + 1 < argc) {
       worst_runs = std::max(2, std::atoi(argv[++i]));
+    } else if (a == "--worst-metric" && i + 1 < argc) {
+      worst_metrics = {argv[++i]};
     } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "campaigns") {
       ++i;
       only_campaigns = true;
@@ -503,7 +508,7 @@ int main(int argc, char** argv) {
       ++i;
       only_rideshare = true;
     } else {
-      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--out FILE] | --only campaigns|rideshare [--quick] [--out FILE]\n");
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--worst-metric M] [--out FILE] | --only campaigns|rideshare [--quick] [--out FILE]\n");
       return 64;
     }
   }
@@ -544,7 +549,7 @@ int main(int argc, char** argv) {
   // the worst-case search against a campaign of as many runs (issue 17), tip-off and clearance
   auto worst_cases = [&] {
     ojson all = ojson::array();
-    for (const char* metric : {"max_tip_off_rate_dps", "min_clearance_m"}) {
+    for (const std::string& metric : worst_metrics) {
       const ojson w = in_child([&] {
         return mast::bench::worst_case_vs_campaign(MAST_SOURCE_DIR "/scenarios/vega_ssms.json", metric,
                                                    worst_runs, 2, 7);
@@ -561,9 +566,24 @@ int main(int argc, char** argv) {
     return all;
   };
   if (worst_only) {
-    results["worst_case_vs_mc"] = worst_cases();
+    // into the results file's worst_case_vs_mc (a case of the same name replaced), the rest of
+    // the file (the last make bench) kept
+    ojson file;
+    if (std::ifstream in(out); in) file = ojson::parse(in, nullptr, false);
+    if (!file.is_object()) file = ojson::object();
+    ojson& list = file["worst_case_vs_mc"];
+    if (!list.is_array()) list = ojson::array();
+    for (ojson w : worst_cases()) {
+      w["generated_utc"] = utc_now();
+      w["load_average_1min_at_start"] = results["host"]["load_average_1min_at_start"];
+      w["load_average_1min_at_end"] = load_average();
+      bool replaced = false;
+      for (ojson& old : list)
+        if (old.value("case", "") == w.value("case", "")) old = w, replaced = true;
+      if (!replaced) list.push_back(w);
+    }
     std::ofstream f(out);
-    f << results.dump(2) << "\n";
+    f << file.dump(2) << "\n";
     std::printf("\nresults in %s\n", out.c_str());
     return 0;
   }

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,7 +70,7 @@ nlohmann::ordered_json worst_case_vs_campaign(const std::string& scenario_path,
   const double mc_wall = now_s() - t0, mc_cpu = cpu_s() - cpu0;
   const RunsTable t = read_runs_csv((dir / "mc" / "runs.csv").string());
   double mc_best = kInfeasibleObjective, mc_value = NAN;
-  std::string mc_run;
+  std::string mc_run, mc_where;
   for (const auto& row : t.rows) {
     const double v = metric_value(t.header, row, metric);
     const double f = metric_objective(metric, v);
@@ -77,6 +78,14 @@ nlohmann::ordered_json worst_case_vs_campaign(const std::string& scenario_path,
       mc_best = f;
       mc_value = v;
       mc_run = row[0];
+      // the pair or payload: the first column holding the value
+      for (size_t c = 0; c < t.header.size() && c < row.size(); ++c)
+        if (!row[c].empty() && t.header[c].find('.') != std::string::npos &&
+            std::strtod(row[c].c_str(), nullptr) == v &&
+            metric_value({t.header[c]}, {row[c]}, metric) == v) {
+          mc_where = t.header[c].substr(0, t.header[c].rfind('.'));
+          break;
+        }
     }
   }
 
@@ -106,10 +115,13 @@ nlohmann::ordered_json worst_case_vs_campaign(const std::string& scenario_path,
           {"dimensions", space.axes().size()},
           {"mc_worst_value", mc_value},
           {"mc_worst_run", mc_run},
+          {"mc_worst_where", mc_where},
           {"mc_wall_s", mc_wall},
           {"mc_cpu_s", mc_cpu},
           {"search_worst_value", best.value},
           {"search_found_at", best.index},
+          {"search_worst_where", best.where},
+          {"search_worst_status", best.status},
           {"search_phase", best.phase == 0 ? "global" : "local"},
           {"search_evaluations", res.trace.size()},
           {"search_wall_s", ws_wall},
