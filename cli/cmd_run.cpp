@@ -36,6 +36,7 @@ constexpr const char* kHelp =
     "  separations.csv per payload: times, separation velocity (ECI and attachment frame),\n"
     "                  tip-off rates (deg/s), attachment drift at release\n"
     "  joint_loads.csv fixed-joint force and torque on each payload during its ODE window\n"
+    "  actuator_forces.csv each separation spring's force (N) and impulse (N s) per ODE step\n"
     "  pairs.csv       monitored pairs below the report distance: CoG and surface distance,\n"
     "                  range rate, collision flags (1 geometry, 2 constant spheres, 4 growing\n"
     "                  spheres, 8 close fly-by)\n"

@@ -12,9 +12,11 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string>& run_output_names() {
   static const std::vector<std::string> n = {
-      "summary.json",    "trajectory.csv", "events.csv",    "separations.csv",
-      "joint_loads.csv", "pairs.csv",      "geometry.json", "report.html",
-      "run.csv",         "trajectory.oem", "attitude.aem",  "pair_samples.csv"};
+      "summary.json",       "trajectory.csv",  "events.csv",
+      "separations.csv",    "joint_loads.csv", "pairs.csv",
+      "geometry.json",      "report.html",     "run.csv",
+      "trajectory.oem",     "attitude.aem",    "pair_samples.csv",
+      "actuator_forces.csv"};
   return n;
 }
 

@@ -220,6 +220,16 @@ std::string joint_loads_csv(const Simulation& sim) {
   return s.str();
 }
 
+std::string actuator_forces_csv(const Simulation& sim) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "t_s,payload,actuator,force_n,impulse_ns\n";
+  for (const ActuatorForceSample& a : sim.actuator_forces())
+    s << a.t_s << ',' << csv_field(sim.body_name(a.body)) << ',' << a.actuator << ',' << a.force_n
+      << ',' << a.impulse_ns << '\n';
+  return s.str();
+}
+
 std::string summary_json(const Simulation& sim, const RunInfo& info) {
   using json = nlohmann::ordered_json;
   const Scenario& sc = sim.scenario();
@@ -383,6 +393,7 @@ void write_run_files(const std::string& dir, const Simulation& sim, const RunInf
   write_file_atomically((d / "events.csv").string(), events_csv(sim.scenario(), sim.events()));
   write_file_atomically((d / "separations.csv").string(), separations_csv(sim));
   write_file_atomically((d / "joint_loads.csv").string(), joint_loads_csv(sim));
+  write_file_atomically((d / "actuator_forces.csv").string(), actuator_forces_csv(sim));
   write_file_atomically((d / "pair_samples.csv").string(), pair_samples_csv(sim));
   write_file_atomically((d / "summary.json").string(), summary_json(sim, info));
   write_file_atomically((d / "geometry.json").string(), geometry_json(sim));

@@ -86,6 +86,10 @@ std::string separations_csv(const Simulation& sim);
 /// joint_loads.csv: t_s, payload, joint_active, force and torque (payload body axes; torque
 /// about the interface point), one row per ODE step while a payload is in ODE.
 std::string joint_loads_csv(const Simulation& sim);
+/// actuator_forces.csv: t_s, payload, actuator (index in the payload's separation/actuators),
+/// force_n (along its push direction, on the payload, over the ODE step's kick window),
+/// impulse_ns (delivered so far), one row per actuator per ODE step of its actuation.
+std::string actuator_forces_csv(const Simulation& sim);
 /// summary.json: scenario, status, times, steps, per body the final ECI state and osculating
 /// elements, separations, events.
 std::string summary_json(const Simulation& sim, const RunInfo& info);
@@ -104,8 +108,8 @@ struct RunStreams {
 };
 
 /// A run's other outputs in dir, each written atomically: events.csv, separations.csv,
-/// joint_loads.csv, pair_samples.csv (output/pair_samples_csv.hpp), summary.json and
-/// geometry.json.
+/// joint_loads.csv, actuator_forces.csv, pair_samples.csv (output/pair_samples_csv.hpp),
+/// summary.json and geometry.json.
 void write_run_files(const std::string& dir, const Simulation& sim, const RunInfo& info);
 
 /// summary.json of a run that failed before its first step (its state at t = 0 already

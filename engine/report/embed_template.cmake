@@ -7,7 +7,7 @@ set(out "// generated from engine/report/template/ by engine/report/embed_templa
 string(APPEND out "#include \"report/report.hpp\"\n\nnamespace mast::report {\n")
 # the page script is kept in parts of one concept each (report_N_*.js), joined in order
 set(js_parts report_1_common.js report_2_scene.js report_3_run.js report_3r_reapproach.js
-    report_4_mc.js report_5_selftest.js)
+    report_3s_separation_loads.js report_4_mc.js report_5_selftest.js)
 string(REPLACE ";" "+" js_files "${js_parts}")
 foreach(pair "kTemplateHtml:report.html" "kTemplateCss:report.css" "kTemplateJs:${js_files}")
   string(REPLACE ":" ";" parts "${pair}")

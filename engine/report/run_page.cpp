@@ -411,7 +411,8 @@ std::string run_page_data(const std::string& dir_str, const ReportOptions& opt, 
 
   // the upper stage's rates and torque (kept around every event), the joint loads
   const std::string more_series = stage_series_json(tr, key_times[0]) + "," +
-                                  joint_loads_json((dir / "joint_loads.csv").string());
+                                  joint_loads_json((dir / "joint_loads.csv").string()) + "," +
+                                  actuator_forces_json((dir / "actuator_forces.csv").string());
 
   PoseTolerance tol = opt.tolerance;
   std::string head = page.dump();

@@ -113,4 +113,72 @@ std::string joint_loads_json(const std::string& path) {
   return out + "]";
 }
 
+std::string actuator_forces_json(const std::string& path) {
+  if (!std::filesystem::exists(path)) return "\"actuator_forces\":[]";
+  const CsvTable csv = read_csv(path);
+  const char* cols[] = {"t_s", "payload", "actuator", "force_n", "impulse_ns"};
+  int c[5];
+  for (int i = 0; i < 5; ++i)
+    if ((c[i] = csv.column(cols[i])) < 0) throw std::runtime_error(path + ": no column " + cols[i]);
+  struct Series {
+    std::vector<double> t, f;
+    double impulse = 0.0;
+  };
+  std::vector<std::string> order;
+  std::map<std::string, std::map<int, Series>> by_payload;
+  for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+    const auto& row = csv.rows[r];
+    auto f = [&](int k) {
+      return csv_number(row[static_cast<std::size_t>(c[k])], path, r + 2, cols[k]);
+    };
+    const std::string& name = row[static_cast<std::size_t>(c[1])];
+    if (!by_payload.count(name)) order.push_back(name);
+    Series& s = by_payload[name][static_cast<int>(f(2))];
+    s.t.push_back(f(0));
+    s.f.push_back(f(3));
+    s.impulse = f(4);
+  }
+  std::string out = "\"actuator_forces\":[";
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    const auto& acts = by_payload[order[n]];
+    double peak = 0.0, peak_t = 0.0;
+    int peak_k = 0;
+    for (const auto& [k, s] : acts)
+      for (std::size_t i = 0; i < s.t.size(); ++i)
+        if (std::abs(s.f[i]) > std::abs(peak)) peak = s.f[i], peak_t = s.t[i], peak_k = k;
+    if (n) out += ',';
+    out += "{\"payload\":" + nlohmann::json(order[n]).dump() + ",\"actuators\":[";
+    bool first = true;
+    for (const auto& [k, s] : acts) {
+      std::vector<std::size_t> keep;
+      const auto top = std::max_element(
+          s.f.begin(), s.f.end(), [](double x, double y) { return std::abs(x) < std::abs(y); });
+      keep.push_back(static_cast<std::size_t>(top - s.f.begin()));
+      const double tol = std::max(1e-9, 0.005 * std::abs(peak));
+      const auto kept =
+          decimate_indices(s.t.size(), keep, [&](std::size_t i, std::size_t m, std::size_t j) {
+            const double u = s.t[j] > s.t[i] ? (s.t[m] - s.t[i]) / (s.t[j] - s.t[i]) : 0.0;
+            return std::abs(s.f[i] + u * (s.f[j] - s.f[i]) - s.f[m]) / tol;
+          });
+      if (!first) out += ',';
+      first = false;
+      out += "{\"index\":" + std::to_string(k) + ',';
+      put_channel(
+          out, "t", kept, [&](std::size_t i) { return s.t[i]; }, -1);
+      out += ',';
+      put_channel(
+          out, "force_n", kept, [&](std::size_t i) { return s.f[i]; }, 4);
+      out += ",\"impulse_ns\":";
+      put_fixed(out, s.impulse, 6);
+      out += '}';
+    }
+    out += "],\"peak_n\":";
+    put_fixed(out, peak, 4);
+    out += ",\"peak_t_s\":";
+    put_time(out, peak_t);
+    out += ",\"peak_actuator\":" + std::to_string(peak_k) + '}';
+  }
+  return out + "]";
+}
+
 }  // namespace mast::report

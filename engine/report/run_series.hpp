@@ -20,4 +20,11 @@ std::string stage_series_json(const Trajectory& tr, const std::vector<double>& m
 /// empty array when the file is missing; tolerance 1 % of the payload's largest component.
 std::string joint_loads_json(const std::string& path);
 
+/// "actuator_forces":[{"payload":NAME,"actuators":[{"index":K,"t":[..],"force_n":[..],
+/// "impulse_ns":I},..],"peak_n":F,"peak_t_s":T,"peak_actuator":K},..] from a run's
+/// actuator_forces.csv (each actuator's force on the payload along its push direction, N;
+/// I the impulse it delivered, N s), an empty array when the file is missing; each series within
+/// 0.5 % of the payload's peak force, the peak kept.
+std::string actuator_forces_json(const std::string& path);
+
 }  // namespace mast::report

@@ -32,6 +32,7 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
   d.events.clear();
   d.separation_results.clear();
   d.joint_loads.clear();
+  d.actuator_forces.clear();
   d.host_loads.assign(n_bodies, ExternalLoads{});
   d.next_output_index = 1;
   d.t_s = 0.0;

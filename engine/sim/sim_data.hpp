@@ -58,6 +58,21 @@ struct JointLoadSample {
   Vec3 torque_interface_body_nm = Vec3::Zero();
 };
 
+/// The force of one separation actuator over one kick window (ODE step) of its payload's
+/// separation, recorded with the joint loads.
+struct ActuatorForceSample {
+  /// The middle of the kick window, s.
+  double t_s = 0.0;
+  int body = 0;
+  /// Index of the actuator in the payload's separation/actuators.
+  int actuator = 0;
+  /// The force law's mean over the window (its value at the window's middle for a stroke
+  /// spring), along the actuator's push direction, on the payload, N.
+  double force_n = 0.0;
+  /// Impulse the actuator has delivered up to the end of the window, N s.
+  double impulse_ns = 0.0;
+};
+
 /// The outcome of one payload's separation, fixed when the payload becomes free.
 struct SeparationResult {
   int body = 0;
@@ -134,6 +149,8 @@ struct ActuatorRuntime {
   /// The force has been delivered up to this time after the start, s (ODE's symplectic Euler
   /// is made second order by kicking over [t_n - h/2, t_n + h/2], a leapfrog).
   double kicked_to_s = 0.0;
+  /// Impulse delivered so far, N s.
+  double impulse_ns = 0.0;
   /// The pushing point in the upper stage's body frame and in the payload's, m.
   Vec3 anchor_us_m = Vec3::Zero();
   Vec3 anchor_pl_m = Vec3::Zero();
@@ -268,6 +285,7 @@ struct SimData {
   std::vector<Event> events;
   std::vector<SeparationResult> separation_results;
   std::vector<JointLoadSample> joint_loads;
+  std::vector<ActuatorForceSample> actuator_forces;
 
   /// Scratch for the clearance stage (no allocation in the step loop).
   std::vector<BodyKinematics> kinematics_buf;

@@ -8,7 +8,8 @@ namespace mast {
 
 /// How a Simulation runs; not part of the scenario (the physical models are the same).
 struct SimulationOptions {
-  /// Record joint loads (joint_loads()); a campaign switches them off.
+  /// Record joint loads and actuator forces (joint_loads(), actuator_forces()); a campaign
+  /// switches them off.
   bool record_joint_loads = true;
   /// Keep the clearance monitor's samples of each pair around its events (pair_samples.csv,
   /// sim/pair_samples.hpp); a campaign switches them off.

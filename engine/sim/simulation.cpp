@@ -171,17 +171,20 @@ void Simulation::look_ahead_to(double t_s) {
     std::vector<Event> events;
     std::vector<SeparationResult> separations;
     std::vector<JointLoadSample> joint_loads;
+    std::vector<ActuatorForceSample> actuator_forces;
     ClearanceMonitor clearance;
     explicit Aside(SimData& data) : d(data) {
       events.swap(d.events);
       separations.swap(d.separation_results);
       joint_loads.swap(d.joint_loads);
+      actuator_forces.swap(d.actuator_forces);
       std::swap(clearance, d.clearance);
     }
     ~Aside() {
       events.swap(d.events);
       separations.swap(d.separation_results);
       joint_loads.swap(d.joint_loads);
+      actuator_forces.swap(d.actuator_forces);
       std::swap(clearance, d.clearance);
     }
   };

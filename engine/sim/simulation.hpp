@@ -137,6 +137,9 @@ class Simulation {
   const std::vector<SeparationResult>& separations() const { return data_.separation_results; }
   /// Joint load samples (recorded unless switched off).
   const std::vector<JointLoadSample>& joint_loads() const { return data_.joint_loads; }
+  /// Each separation actuator's force at every ODE step of its payload's actuation (recorded
+  /// with the joint loads).
+  const std::vector<ActuatorForceSample>& actuator_forces() const { return data_.actuator_forces; }
   /// The AOCS loads on the upper stage over the last step: torque (body axes, N m) and
   /// thrust (ECI axes, N).
   const Vec3& aocs_torque_body_nm() const { return data_.aocs.torque_body_nm; }

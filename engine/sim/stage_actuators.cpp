@@ -44,6 +44,8 @@ void actuators_to_ode(const SimModel& m, SimData& d, OdeWorld& w, double t0, dou
       const Vec3 p_pl = world_point(pg, ar.anchor_pl_m);
       const Vec3 dir = us.state.quat_body_to_eci * a.direction_us;
       double impulse = 0.0;
+      // the kick window, for the record: its middle (absolute) and length, s
+      double t_mid = ar.t_start_s + 0.5 * (tau0 + tau1), span = tau1 - tau0;
       if (a.model == ActuatorModel::kCosine) {
         impulse = cosine_impulse_ns(a, tau0, tau1);
       } else {
@@ -68,12 +70,23 @@ void actuators_to_ode(const SimModel& m, SimData& d, OdeWorld& w, double t0, dou
           tb = ta;
         const double tm = 0.5 * (ta + tb);
         impulse = stroke_force_n(a, x + v * tm + 0.5 * acc * tm * tm) * (tb - ta);
+        t_mid = t0 + tm, span = tb - ta;
         // the stroke ends inside this kick window: this was the last kick
         if (tb < tau1 - now) {
           ar.done = true;
           add_event(d, EventKind::kActuatorEnd, b, EventVariant::kStroke, static_cast<int>(k),
                     {a.stroke_m, t0 + tb});
         }
+      }
+      ar.impulse_ns += impulse;
+      if (m.options.record_joint_loads && span > 0.0) {
+        ActuatorForceSample s;
+        s.t_s = t_mid;
+        s.body = b;
+        s.actuator = static_cast<int>(k);
+        s.force_n = impulse / span;
+        s.impulse_ns = ar.impulse_ns;
+        d.actuator_forces.push_back(s);
       }
       // the pair acts at one point (the contact on the payload): no spurious net torque
       const Vec3 f = (impulse / h) * dir;

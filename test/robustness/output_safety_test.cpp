@@ -59,9 +59,9 @@ TEST_CASE("output safety: mast run refuses a directory with a previous run unles
 
   Cli again = run_mast(run, dir);
   CHECK(again.status == 2);
-  CHECK_MESSAGE(again.err.find("holds the outputs of a previous run (events.csv, geometry.json, "
-                               "joint_loads.csv, pair_samples.csv, pairs.csv, separations.csv, "
-                               "summary.json, trajectory.csv); use "
+  CHECK_MESSAGE(again.err.find("holds the outputs of a previous run (actuator_forces.csv, "
+                               "events.csv, geometry.json, joint_loads.csv, pair_samples.csv, "
+                               "pairs.csv, separations.csv, summary.json, trajectory.csv); use "
                                "--force") != std::string::npos,
                 again.err);
   // a stale file of an older run and a file of the user's: --force removes only the former

@@ -342,35 +342,6 @@
     [R.chStageRate, R.chStageTorque].forEach(clickToSeek);
   }
 
-  // the fixed joint's force and torque on each payload in its ODE window (paper Fig. 8)
-  function buildJointLoadPlots() {
-    var J = D.joint_loads || [], sel = $('jl-payload');
-    if (!J.length) {
-      sel.appendChild(el('option', null, 'none'));
-      $('jl-note').textContent = 'joint_loads.csv has no rows (no payload was on an ODE joint).';
-      return;
-    }
-    J.forEach(function (j, i) { sel.appendChild(el('option', { value: String(i) }, j.payload)); });
-    R.chJlForce = makeChart($('chart-jl-force'), { type: 'line', data: { datasets: [] }, options: lineOpts('Joint force on the payload (payload axes)', 'N') });
-    R.chJlTorque = makeChart($('chart-jl-torque'), { type: 'line', data: { datasets: [] }, options: lineOpts('Joint torque about the interface point (payload axes)', 'N m') });
-    [R.chJlForce, R.chJlTorque].forEach(clickToSeek);
-    var show = function (i) {
-      var j = J[i];
-      R.chJlForce.data.datasets = ['x', 'y', 'z'].map(function (c, k) { return ds('F' + c, vecSeries(j.t, j.force_n, k), AXIS_COLORS[k]); });
-      R.chJlTorque.data.datasets = ['x', 'y', 'z'].map(function (c, k) { return ds('T' + c, vecSeries(j.t, j.torque_nm, k), AXIS_COLORS[k]); });
-      [R.chJlForce, R.chJlTorque].forEach(function (c) { c.update(); });
-      var fmax = 0, tmax = 0;
-      for (var n = 0; n < j.t.length; n++) {
-        fmax = Math.max(fmax, Math.hypot(j.force_n[3 * n], j.force_n[3 * n + 1], j.force_n[3 * n + 2]));
-        tmax = Math.max(tmax, Math.hypot(j.torque_nm[3 * n], j.torque_nm[3 * n + 1], j.torque_nm[3 * n + 2]));
-      }
-      var b = D.bodies[bodyIndex(j.payload)] || {};
-      $('jl-note').textContent = j.payload + ': largest |F| ' + fmt(fmax, 4) + ' N, largest |T| ' + fmt(tmax, 4) + ' N m, from ' +
-        fmtT(j.t[0]) + ' s to ' + fmtT(j.t[j.t.length - 1]) + ' s; released (joint destroyed) at ' + fmtT(b.t_release_s) + ' s.';
-    };
-    sel.addEventListener('change', function () { show(parseInt(this.value, 10)); });
-    show(0);
-  }
   function clickToSeek(c) {
     c.options.onClick = function (evt) {
       var x = c.scales.x.getValueForPixel(evt.x);
@@ -482,6 +453,7 @@
     buildPairPlots();
     buildStagePlots();
     buildJointLoadPlots();
+    buildActuatorPlots();
     try {
       buildScene();
     } catch (e) {

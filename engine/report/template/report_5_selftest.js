@@ -35,13 +35,23 @@
   // the stage and joint-load plots have data, the mode band and the scale bar are drawn
   function runPlotsCheck() {
     var n = function (c) { return c ? c.data.datasets.reduce(function (s, d) { return s + d.data.length; }, 0) : 0; };
-    var r = { stage_rate_points: n(R.chStageRate), stage_torque_points: n(R.chStageTorque), modes: (R.modes || []).length,
-              joint_load_payloads: (D.joint_loads || []).length, joint_force_points: n(R.chJlForce),
-              joint_torque_points: n(R.chJlTorque), scale_bar_m: R.scaleBarM,
-              label_overlaps: labelOverlaps() };
+    var r = {
+      stage_rate_points: n(R.chStageRate),
+      stage_torque_points: n(R.chStageTorque),
+      modes: (R.modes || []).length,
+      joint_load_payloads: (D.joint_loads || []).length,
+      joint_force_points: n(R.chJlForce),
+      joint_torque_points: n(R.chJlTorque),
+      scale_bar_m: R.scaleBarM,
+      actuator_payloads: (D.actuator_forces || []).length,
+      actuator_force_points: n(R.chActForce),
+      actuator_peak_n: (D.actuator_forces || []).length ? D.actuator_forces[0].peak_n : null,
+      label_overlaps: labelOverlaps()
+    };
     r.ok = (!D.stage || r.stage_rate_points > 0 && r.stage_torque_points > 0) &&
-           (!r.joint_load_payloads || r.joint_force_points > 0 && r.joint_torque_points > 0) &&
-           r.scale_bar_m > 0 && r.label_overlaps === 0;
+        (!r.joint_load_payloads || r.joint_force_points > 0 && r.joint_torque_points > 0) &&
+        (!r.actuator_payloads || r.actuator_force_points > 0 && r.actuator_peak_n > 0) &&
+        r.scale_bar_m > 0 && r.label_overlaps === 0;
     return r;
   }
   function labelOverlaps() {
@@ -151,7 +161,9 @@
         points += n;
         if (n === 0) empty.push(c.canvas.id || String(i));
       });
-      var expected = D.kind === 'run' ? (D.pairs.length ? 5 : 2) + (D.stage ? 2 : 0) + ((D.joint_loads || []).length ? 2 : 0) : (D.summary.sensitivity ? 4 : 3);
+      var expected = D.kind === 'run' ? (D.pairs.length ? 5 : 2) + (D.stage ? 2 : 0) +
+              ((D.joint_loads || []).length ? 2 : 0) + ((D.actuator_forces || []).length ? 1 : 0) :
+                                        (D.summary.sensitivity ? 4 : 3);
       if (D.kind === 'run' && !D.pairs.length) empty = empty.filter(function (id) { return ['chart-distance', 'chart-velocity', 'chart-flags'].indexOf(id) < 0; });
       v.checks.charts = { charts: charts.length, expected_at_least: expected, points: points, empty: empty, ok: charts.length >= expected && empty.length === 0 };
       if (D.kind === 'campaign' && D.summary.requirements) {
