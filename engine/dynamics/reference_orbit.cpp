@@ -20,6 +20,7 @@ ReferenceOrbit::Node ReferenceOrbit::make_node(double t, const Vec3& r, const Ve
 void ReferenceOrbit::reset(double t_s, const CartesianState& eci) {
   nodes_.clear();
   nodes_.push_back(make_node(t_s, eci.pos_m, eci.vel_mps));
+  last_start_ = 0;
 }
 
 void ReferenceOrbit::shift(const Vec3& dpos_m, const Vec3& dvel_mps) {
@@ -28,9 +29,11 @@ void ReferenceOrbit::shift(const Vec3& dpos_m, const Vec3& dvel_mps) {
 }
 
 void ReferenceOrbit::advance_to(double t_end) {
+  // the interval that ends now stays (position_at over the step before the new one), the one
+  // before it goes
+  nodes_.erase(nodes_.begin(), nodes_.begin() + static_cast<std::ptrdiff_t>(last_start_));
+  last_start_ = nodes_.size() - 1;
   const Node start = nodes_.back();
-  nodes_.clear();
-  nodes_.push_back(start);
   const double span = t_end - start.t_s;
   if (!(span > 0.0)) return;
   const int n = std::max(1, static_cast<int>(std::ceil(span / max_dt_s_ - 1e-9)));

@@ -17,7 +17,8 @@ class ReferenceOrbit {
   /// Puts the reference point at an ECI state at time t_s.
   void reset(double t_s, const CartesianState& eci);
   /// Propagates to t_s (> time_s()) in RK4 steps of at most max_dt_s, landing exactly on t_s;
-  /// the nodes of this interval stay available to position_at().
+  /// the nodes of this interval and of the one before it stay available to position_at() (the
+  /// fly-by refinement re-reads the step before the last).
   void advance_to(double t_s);
   /// Moves the reference point by (dpos_m, dvel_mps) at the current time (rectification).
   void shift(const Vec3& dpos_m, const Vec3& dvel_mps);
@@ -25,7 +26,7 @@ class ReferenceOrbit {
   double time_s() const { return nodes_.back().t_s; }
   /// ECI state at the current time.
   CartesianState state() const { return {nodes_.back().pos_m, nodes_.back().vel_mps}; }
-  /// ECI position at a time inside the last advanced interval (quintic Hermite on the RK4
+  /// ECI position at a time inside the last two advanced intervals (quintic Hermite on the RK4
   /// nodes, error far below the RK4 error itself), m.
   Vec3 position_at(double t_s) const;
   /// ECI velocity at a time inside the last advanced interval (the derivative of the same
@@ -42,7 +43,10 @@ class ReferenceOrbit {
 
   GravityField gravity_;
   double max_dt_s_;
-  std::vector<Node> nodes_;  // nodes_[0] = start of the last interval, back() = now
+  // nodes_[0] = start of the interval before the last, nodes_[last_start_] = start of the
+  // last, back() = now
+  std::vector<Node> nodes_;
+  size_t last_start_ = 0;
 };
 
 }  // namespace mast

@@ -242,6 +242,9 @@ struct HostReaction {
 struct StepRecord {
   double t0_s = 0.0;
   bool had_ode = false;
+  /// The relative frame of the record (SimData::rectifications when it was made): states of
+  /// another frame cannot be replayed against the reference point's nodes of this one.
+  int frame = 0;
   std::vector<RigidState> start_states;
   std::vector<ExternalLoads> loads;
   /// Each body's group during the step.

@@ -34,6 +34,9 @@ bool refine_step(const SimModel& m, const SimData& d, const StepRecord& rec, dou
   const int ga = d.bodies[a].group, gb = d.bodies[b].group;
   const double t0 = rec.t0_s, span = t_end - t0;
   if (!(span > 0.0)) return false;
+  // the frame re-centred since the record: its states and the reference point's nodes then are
+  // gone (the reference point keeps the nodes of the last two steps within one frame)
+  if (rec.frame != d.rectifications) return false;
   // a free body on its own clock is where its dense output says (whatever else was in ODE);
   // another group is re-simulated from the step record
   const auto clocked = [&](int gi) {

@@ -87,6 +87,7 @@ void record_step_start(const SimModel& m, SimData& d, const OdeWorld& w, double 
   StepRecord& rec = d.step_record;
   rec.t0_s = t0;
   rec.had_ode = w.body_count() > 0;
+  rec.frame = d.rectifications;
   rec.start_states.resize(d.groups.size());
   rec.loads.resize(d.groups.size());
   for (size_t i = 0; i < d.groups.size(); ++i) {

@@ -98,3 +98,30 @@ TEST_CASE("reference orbit: shift moves the point without touching time") {
   CHECK(ref.state().pos_m == Vec3(7e6 + 1, 2, 3));
   CHECK(ref.state().vel_mps == Vec3(0.1, 7500, 0));
 }
+
+TEST_CASE("reference orbit: the interval before the last stays exact after a short step") {
+  // the fly-by refinement re-reads the step before the last: after a 0.3 s step and then a
+  // 6 ms one, positions inside the 0.3 s step are those of its own nodes (before, they were
+  // extrapolated from the 6 ms segment: metres off 0.3 s back)
+  GravityField g;
+  g.model = GravityModel::kJ2;
+  ReferenceOrbit ref(g, 0.5);
+  ref.reset(2800.0, {Vec3(7.0e6, 1.0e5, -2.0e5), Vec3(100.0, 7400.0, 900.0)});
+  ref.advance_to(2800.3);
+  std::vector<Vec3> inside, vel;
+  for (int k = 0; k <= 30; ++k) {
+    inside.push_back(ref.position_at(2800.0 + 0.01 * k));
+    vel.push_back(ref.velocity_at(2800.0 + 0.01 * k));
+  }
+  ref.advance_to(2800.306);
+  for (int k = 0; k <= 30; ++k) {
+    CHECK((ref.position_at(2800.0 + 0.01 * k) - inside[static_cast<size_t>(k)]).norm() == 0.0);
+    CHECK((ref.velocity_at(2800.0 + 0.01 * k) - vel[static_cast<size_t>(k)]).norm() == 0.0);
+  }
+  // and the last interval is as before: its end is the state
+  CHECK(ref.position_at(2800.306) == ref.state().pos_m);
+  // one more step drops the first interval; the 6 ms one is now the interval before the last,
+  // its start node still exact
+  ref.advance_to(2800.9);
+  CHECK((ref.position_at(2800.3) - inside[30]).norm() == 0.0);
+}
