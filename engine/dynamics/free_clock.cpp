@@ -9,17 +9,7 @@ namespace mast {
 
 namespace {
 
-using Vec4 = Eigen::Vector4d;  // quaternion as (w, x, y, z)
-
 Vec4 as_vec4(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
-
-// q_dot = 1/2 q (x) (0, w)
-Vec4 quat_rate(const Vec4& q, const Vec3& w) {
-  return 0.5 * Vec4(-q[1] * w.x() - q[2] * w.y() - q[3] * w.z(),
-                    q[0] * w.x() + q[2] * w.z() - q[3] * w.y(),
-                    q[0] * w.y() - q[1] * w.z() + q[3] * w.x(),
-                    q[0] * w.z() + q[1] * w.y() - q[2] * w.x());
-}
 
 // Euler's equations: I w' = T - w x I w
 Vec3 rate_dot(const Vec3& w, const InertialParams& ip, const Vec3& torque_body) {

@@ -44,8 +44,6 @@ struct FreeClock {
   bool on = false;
   bool have_prev = false;
   FreeInterval cur, prev;
-  /// RK4 substeps taken so far (rotation), for the run's statistics.
-  long long substeps = 0;
 };
 
 /// The longest node step, s, and the largest turn of a body over one node step, rad.

@@ -19,21 +19,11 @@ Vec3 spin_angular_momentum_eci(const RigidState& s, const Mat3& inertia) {
 
 namespace {
 
-using Vec4 = Eigen::Vector4d;  // quaternion as (w, x, y, z)
-
 struct State {
   Vec3 x, v;
   Vec4 q;
   Vec3 w;
 };
-
-// q_dot = 1/2 q (x) (0, w)
-Vec4 quat_rate(const Vec4& q, const Vec3& w) {
-  return 0.5 * Vec4(-q[1] * w.x() - q[2] * w.y() - q[3] * w.z(),
-                    q[0] * w.x() + q[2] * w.z() - q[3] * w.y(),
-                    q[0] * w.y() - q[1] * w.z() + q[3] * w.x(),
-                    q[0] * w.z() + q[1] * w.y() - q[2] * w.x());
-}
 
 State derivative(const State& s, double t, const InertialParams& ip, const ReferenceOrbit& ref,
                  const ExternalLoads& loads) {

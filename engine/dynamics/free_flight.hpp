@@ -8,6 +8,18 @@
 
 namespace mast {
 
+/// A quaternion as (w, x, y, z), for integrating it.
+using Vec4 = Eigen::Vector4d;
+
+/// q_dot = 1/2 q (x) (0, w): the rate of a body -> ECI quaternion (w, x, y, z) for body rates w
+/// (body axes), 1/s.
+inline Vec4 quat_rate(const Vec4& q, const Vec3& w) {
+  return 0.5 * Vec4(-q[1] * w.x() - q[2] * w.y() - q[3] * w.z(),
+                    q[0] * w.x() + q[2] * w.z() - q[3] * w.y(),
+                    q[0] * w.y() - q[1] * w.z() + q[3] * w.x(),
+                    q[0] * w.z() + q[1] * w.y() - q[2] * w.x());
+}
+
 /// Mass properties in the form the integrator wants: inertia about the CoG and its inverse.
 struct InertialParams {
   double mass_kg = 1.0;

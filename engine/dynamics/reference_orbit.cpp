@@ -53,28 +53,30 @@ void ReferenceOrbit::advance_to(double t_end) {
   }
 }
 
-Vec3 ReferenceOrbit::position_at(double t) const {
-  if (nodes_.size() == 1 || t >= nodes_.back().t_s) return nodes_.back().pos_m;
+size_t ReferenceOrbit::segment_end(double t) const {
   size_t i = 1;
   while (i + 1 < nodes_.size() && nodes_[i].t_s < t) ++i;
+  return i;
+}
+
+Vec3 ReferenceOrbit::position_at(double t) const {
+  if (nodes_.size() == 1 || t >= nodes_.back().t_s) return nodes_.back().pos_m;
+  const size_t i = segment_end(t);
   const Node& n0 = nodes_[i - 1];
   const Node& n1 = nodes_[i];
   const double h = n1.t_s - n0.t_s;
-  const double s = (t - n0.t_s) / h;
   return quintic_hermite(n0.pos_m, n0.vel_mps, n0.acc_mps2, n1.pos_m, n1.vel_mps, n1.acc_mps2,
-                         h, s);
+                         h, (t - n0.t_s) / h);
 }
 
 Vec3 ReferenceOrbit::velocity_at(double t) const {
   if (nodes_.size() == 1 || t >= nodes_.back().t_s) return nodes_.back().vel_mps;
-  size_t i = 1;
-  while (i + 1 < nodes_.size() && nodes_[i].t_s < t) ++i;
+  const size_t i = segment_end(t);
   const Node& n0 = nodes_[i - 1];
   const Node& n1 = nodes_[i];
   const double h = n1.t_s - n0.t_s;
-  const double s = (t - n0.t_s) / h;
   return quintic_hermite_rate(n0.pos_m, n0.vel_mps, n0.acc_mps2, n1.pos_m, n1.vel_mps,
-                              n1.acc_mps2, h, s);
+                              n1.acc_mps2, h, (t - n0.t_s) / h);
 }
 
 }  // namespace mast

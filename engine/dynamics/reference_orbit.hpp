@@ -40,6 +40,8 @@ class ReferenceOrbit {
     Vec3 pos_m, vel_mps, acc_mps2;
   };
   Node make_node(double t_s, const Vec3& pos, const Vec3& vel) const;
+  // the index of the node that ends the segment holding t_s (nodes_.size() >= 2)
+  size_t segment_end(double t_s) const;
 
   GravityField gravity_;
   double max_dt_s_;

@@ -19,10 +19,6 @@ void add_force_at(OdeWorld& w, Group& g, const Vec3& f, const Vec3& p) {
   g.ode_torque_eci += (p - g.state.pos_m).cross(f);
 }
 
-}  // namespace
-
-namespace {
-
 double sampled_density(const SimModel& m, DensitySamples& s, const Vec3& r, double t) {
   if (s.n == 0 || t >= s.t1_s + kDensitySample_s || t < s.t1_s) {
     const double rho = density_kgpm3(m.scenario.sim.atmosphere, r, t);

@@ -38,11 +38,12 @@ ExternalLoads node_loads(const SimModel& m, Group& g, const FreeNode& n) {
 }
 
 // one node step of the clock from its latest node to t_next under loads
-void clock_step(const SimModel& m, Group& g, double t_next, const ExternalLoads& loads) {
+void clock_step(const SimModel& m, SimData& d, Group& g, double t_next,
+                const ExternalLoads& loads) {
   FreeClock& c = g.clock;
   const FreeNode from = c.cur.n1;
   FreeInterval next;
-  c.substeps += free_clock_propagate(from, t_next, g.inertial, m.scenario.sim.gravity, loads,
+  d.substeps += free_clock_propagate(from, t_next, g.inertial, m.scenario.sim.gravity, loads,
                                      m.scenario.sim.step.max_rotation_per_substep_rad, next);
   c.prev = c.cur;
   c.have_prev = c.cur.n1.t_s > c.cur.n0.t_s;
@@ -65,7 +66,6 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
     free_clock_propagate(n, t0, g.inertial, m.scenario.sim.gravity, node_loads(m, g, n),
                          m.scenario.sim.step.max_rotation_per_substep_rad, c.cur);
   }
-  const long long before = c.substeps;
   const ExternalLoads& host = d.host_group_loads[static_cast<size_t>(gi)];
   if (!host.force_eci_n.isZero(0.0) || !host.torque_body_nm.isZero(0.0)) {
     // a host's load over this step: the clock restarts at t0 with one node step over the step
@@ -75,17 +75,17 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
     ExternalLoads l = node_loads(m, g, n);
     l.force_eci_n += host.force_eci_n;
     l.torque_body_nm += n.quat_body_to_eci.conjugate() * host.torque_body_nm;
-    clock_step(m, g, t1, l);
+    clock_step(m, d, g, t1, l);
     c.have_prev = false;
   }
   const double coarse = m.scenario.sim.step.coast_dt_s;
   while (c.cur.n1.t_s < t1) {
     const FreeNode& n = c.cur.n1;
     const double h = free_node_step_s(coarse, n.rate_body_radps.norm());
-    clock_step(m, g, next_node_time(n.t_s, h), node_loads(m, g, n));
+    clock_step(m, d, g, next_node_time(n.t_s, h), node_loads(m, g, n));
   }
-  d.substeps += c.substeps - before;
-  g.state = relative_state(free_clock_state(c, t1), d.ref.state().pos_m, d.ref.state().vel_mps);
+  const CartesianState ref = d.ref.state();
+  g.state = relative_state(free_clock_state(c, t1), ref.pos_m, ref.vel_mps);
 }
 
 }  // namespace

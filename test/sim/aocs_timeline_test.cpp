@@ -9,42 +9,38 @@
 
 #include "core/frames.hpp"
 #include "sim/aocs_timeline.hpp"
-#include "sim/assemble.hpp"
 #include "sim/body_state.hpp"
+#include "sim_fixture.hpp"
 #include "test_support.hpp"
 
 using namespace mast;
 
 namespace {
 
-struct Fixture {
-  std::shared_ptr<Scenario> sc;
-  SimulationOptions options;
-  SimData d;
-  OdeWorld w;
-  Fixture() {
-    sc = test::single_body_scenario(test::table4_elements(), GravityModel::kPointMass, 1000.0);
-    sc->aocs.enabled = true;
-    sc->aocs.thrust_n = 2000.0;
-    AttitudeCommand hold;
-    hold.t_s = 500.0;  // (not reached: the test applies it by hand)
-    hold.mode = AttitudeMode::kLvlhHold;
-    sc->aocs.attitude.push_back(hold);
-    OrbitCommand dv;
-    dv.t_s = 600.0;
-    dv.mode = OrbitMode::kDeltaV;
-    dv.dv_mps = Vec3(3.0, 0.0, 4.0);  // 5 m/s, LVLH
-    dv.dv_frame = DeltaVFrame::kLvlh;
-    sc->aocs.orbit.push_back(dv);
-    OrbitCommand boost;
-    boost.t_s = 700.0;
-    boost.mode = OrbitMode::kBoost;
-    boost.duration_s = 12.5;
-    sc->aocs.orbit.push_back(boost);
-    assemble(model(), d, w);
-    d.events.clear();
-  }
-  SimModel model() const { return {*sc, options}; }
+std::shared_ptr<Scenario> aocs_scenario() {
+  auto sc = test::single_body_scenario(test::table4_elements(), GravityModel::kPointMass, 1000.0);
+  sc->aocs.enabled = true;
+  sc->aocs.thrust_n = 2000.0;
+  AttitudeCommand hold;
+  hold.t_s = 500.0;  // (not reached: the test applies it by hand)
+  hold.mode = AttitudeMode::kLvlhHold;
+  sc->aocs.attitude.push_back(hold);
+  OrbitCommand dv;
+  dv.t_s = 600.0;
+  dv.mode = OrbitMode::kDeltaV;
+  dv.dv_mps = Vec3(3.0, 0.0, 4.0);  // 5 m/s, LVLH
+  dv.dv_frame = DeltaVFrame::kLvlh;
+  sc->aocs.orbit.push_back(dv);
+  OrbitCommand boost;
+  boost.t_s = 700.0;
+  boost.mode = OrbitMode::kBoost;
+  boost.duration_s = 12.5;
+  sc->aocs.orbit.push_back(boost);
+  return sc;
+}
+
+struct Fixture : test::AssembledRun {
+  Fixture() : AssembledRun(aocs_scenario()) { d.events.clear(); }
   int count(ActionKind k) const {
     int n = 0;
     for (const Action& a : d.actions) n += a.kind == k;

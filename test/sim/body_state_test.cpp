@@ -6,26 +6,16 @@
 
 #include <cmath>
 
-#include "scenario/load_scenario.hpp"
-#include "sim/assemble.hpp"
 #include "sim/body_state.hpp"
+
+#include "sim_fixture.hpp"
 
 using namespace mast;
 
 namespace {
 
-struct Demo {
-  std::shared_ptr<const Scenario> sc;
-  SimulationOptions options;
-  SimData d;
-  OdeWorld w;
-  Demo() {
-    const LoadResult r =
-        load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/separation_demo.json");
-    REQUIRE(r.ok());
-    sc = r.scenario;
-    assemble(SimModel{*sc, options}, d, w);
-  }
+struct Demo : test::AssembledRun {
+  Demo() : AssembledRun(test::load_shipped("separation_demo.json")) {}
 };
 
 }  // namespace

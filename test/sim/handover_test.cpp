@@ -6,28 +6,17 @@
 
 #include <cmath>
 
-#include "scenario/load_scenario.hpp"
-#include "sim/assemble.hpp"
 #include "sim/body_state.hpp"
 #include "sim/handover.hpp"
+
+#include "sim_fixture.hpp"
 
 using namespace mast;
 
 namespace {
 
-struct Demo {
-  std::shared_ptr<const Scenario> sc;
-  SimulationOptions options;
-  SimData d;
-  OdeWorld w;
-  Demo() {
-    const LoadResult r =
-        load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/separation_demo.json");
-    REQUIRE(r.ok());
-    sc = r.scenario;
-    assemble(model(), d, w);
-  }
-  SimModel model() const { return {*sc, options}; }
+struct Demo : test::AssembledRun {
+  Demo() : AssembledRun(test::load_shipped("separation_demo.json")) {}
 };
 
 // momentum of the groups (those in ODE read from the world, as the run does)

@@ -8,25 +8,19 @@
 #include <limits>
 
 #include "core/errors.hpp"
-#include "sim/assemble.hpp"
 #include "sim/body_state.hpp"
 #include "sim/stages.hpp"
+#include "sim_fixture.hpp"
 #include "test_support.hpp"
 
 using namespace mast;
 
 namespace {
 
-struct Fixture {
-  std::shared_ptr<Scenario> sc;
-  SimulationOptions options;
-  SimData d;
-  OdeWorld w;
-  Fixture() {
-    sc = test::single_body_scenario(test::table4_elements(), GravityModel::kPointMass, 100.0);
-    assemble(model(), d, w);
-  }
-  SimModel model() const { return {*sc, options}; }
+struct Fixture : test::AssembledRun {
+  Fixture()
+      : AssembledRun(test::single_body_scenario(test::table4_elements(),
+                                                GravityModel::kPointMass, 100.0)) {}
 };
 
 std::string failure(const Fixture& f) {

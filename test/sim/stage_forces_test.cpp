@@ -7,27 +7,25 @@
 #include <cmath>
 
 #include "environment/atmosphere.hpp"
-#include "sim/assemble.hpp"
 #include "sim/stages.hpp"
+#include "sim_fixture.hpp"
 #include "test_support.hpp"
 
 using namespace mast;
 
 namespace {
 
-struct Fixture {
-  std::shared_ptr<Scenario> sc;
-  SimulationOptions options;
-  SimData d;
-  OdeWorld w;
-  explicit Fixture(double alt_m = 400e3) {
-    OrbitalElements el = test::table4_elements();
-    el.semi_major_axis_m = EarthConstants{}.radius_m + alt_m;
-    sc = test::single_body_scenario(el, GravityModel::kPointMass, 100.0);
-    sc->sim.drag = true;
-    sc->upper_stage.drag = {2.2, 4.0};
-  }
-  SimModel model() const { return {*sc, options}; }
+std::shared_ptr<Scenario> drag_scenario(bool drag = true) {
+  OrbitalElements el = test::table4_elements();
+  el.semi_major_axis_m = EarthConstants{}.radius_m + 400e3;
+  auto sc = test::single_body_scenario(el, GravityModel::kPointMass, 100.0);
+  sc->sim.drag = drag;
+  sc->upper_stage.drag = {2.2, 4.0};
+  return sc;
+}
+
+struct Fixture : test::AssembledRun {
+  explicit Fixture(bool drag = true) : AssembledRun(drag_scenario(drag)) {}
 };
 
 }  // namespace
@@ -86,10 +84,8 @@ TEST_CASE("drag: the density is sampled every 10 s and extrapolated linearly in 
 }
 
 TEST_CASE("host loads go to their group: force at its CoG, torque about it (ECI)") {
-  Fixture f;
-  f.sc->sim.drag = false;
+  Fixture f(false);
   const SimModel m = f.model();
-  assemble(m, f.d, f.w);
   const Vec3 force(0, 0, 3.0), torque_body(0.5, 0, 0);
   f.d.host_loads[0] = {force, torque_body};
   record_step_start(m, f.d, f.w, 0.0);
