@@ -83,6 +83,12 @@ void read_simulation(JsonObject& o, SimulationSpec& sim) {
   const auto window = step.number("pre_separation_window_s", false);
   if (step.check_range("pre_separation_window_s", window, 0.0, 60.0) && window)
     sim.step.pre_separation_window_s = *window;
+  if (const auto joint = step.string("window_joint", false)) {
+    if (*joint == "ode")
+      sim.step.ode_windows = true;
+    else if (*joint != "rigid")
+      step.error("window_joint", "must be one of rigid, ode (got \"" + *joint + "\")");
+  }
   // a run must end in a bounded number of steps
   if (sim.t_end_s > 0.0) {
     if (sim.t_end_s / sim.step.coast_dt_s > kMaxSteps)

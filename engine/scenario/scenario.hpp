@@ -45,6 +45,10 @@ struct StepPolicy {
   /// How long before its release a payload leaves the upper composite to sit on its own ODE
   /// fixed joint (so the joint loads are seen), s. Typical 1.
   double pre_separation_window_s = 1.0;
+  /// /simulation/step/window_joint "ode": each payload's window on an ODE fixed joint stepped at
+  /// separation_dt_s; "rigid" (the default, false): it rides in the composite, held exactly,
+  /// and its joint loads follow from the composite's motion (sim/stage_rigid_window.cpp).
+  bool ode_windows = false;
 };
 
 /// Simulation properties.

@@ -89,21 +89,41 @@ void ensure_in_ode(const SimModel& m, SimData& d, OdeWorld& w, int gi) {
   if (m.options.host_driven && gi == 0) w.set_kinematic(g.ode_body);
 }
 
-void start_window(const SimModel& m, SimData& d, OdeWorld& w, int b) {
-  // the payload leaves the composite for its own ODE body on a fixed joint
+bool rigid_windows(const SimModel& m) {
+  return !m.options.ode_windows && !m.scenario.sim.step.ode_windows && !m.options.brute_force &&
+         !m.options.host_driven;
+}
+
+namespace {
+
+// the payload leaves the composite for its own ODE body (the upper stage enters ODE too)
+int split_into_ode(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   const bool us_was_in_ode = d.groups[0].ode_body != kNoOde;
   const int gi = split_from_group(m, d, w, b);
   if (!us_was_in_ode) ensure_in_ode(m, d, w, 0);
   ensure_in_ode(m, d, w, gi);
+  return gi;
+}
+
+}  // namespace
+
+void start_window(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   PayloadRuntime& pr = d.payloads[b];
   pr.phase = PayloadPhase::kJointed;
-  pr.fixed = w.add_fixed_joint(d.groups[0].ode_body, d.groups[gi].ode_body);
+  pr.t_window_s = d.t_s;
   pr.result.body = b;
+  // a rigid window: the payload stays in the composite until its release
+  if (rigid_windows(m)) return;
+  // an ODE window: its own ODE body on a fixed joint
+  const int gi = split_into_ode(m, d, w, b);
+  pr.fixed = w.add_fixed_joint(d.groups[0].ode_body, d.groups[gi].ode_body);
 }
 
 void release(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   const PayloadSpec& spec = m.scenario.payloads[b - 1];
   PayloadRuntime& pr = d.payloads[b];
+  // out of a rigid window: the payload leaves the composite now, with its rigid motion
+  if (d.bodies[b].group == 0) split_into_ode(m, d, w, b);
   Group& us = d.groups[0];
   Group& pg = d.groups[d.bodies[b].group];
   pr.result.t_command_s = spec.separation.t_sep_s;
@@ -111,7 +131,7 @@ void release(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   pr.result.attachment_drift_m = (world_point(pg, spec.attachment->interface_payload_m) -
                                   world_point(us, spec.attachment->point_us_m))
                                      .norm();
-  w.remove_joint(pr.fixed);
+  if (pr.fixed != kNoOde) w.remove_joint(pr.fixed);
   pr.fixed = kNoOde;
   pr.phase = PayloadPhase::kReleased;
   add_event(d, EventKind::kJointDestroyed, b, EventVariant::kNone, -1,

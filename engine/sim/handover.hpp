@@ -9,9 +9,15 @@
 
 namespace mast {
 
-/// The payload leaves the upper composite for its own ODE body on a fixed joint.
+/// Whether this run's pre-separation windows are rigid (the payload rides in the composite
+/// until its release, its joint loads from the composite's motion) rather than ODE's fixed
+/// joints (SimulationOptions::ode_windows, brute force, host-driven mode).
+bool rigid_windows(const SimModel& m);
+/// The payload's pre-separation window starts: a rigid window (it stays in the composite), or
+/// it leaves the upper composite for its own ODE body on a fixed joint.
 void start_window(const SimModel& m, SimData& d, OdeWorld& w, int body);
-/// The payload's fixed joint is destroyed now; its actuators start, a CubeSat goes on its
+/// The payload's fixed joint is destroyed now (out of a rigid window: it leaves the composite
+/// for its own ODE body, the upper stage enters ODE); its actuators start, a CubeSat goes on its
 /// rail (slider joint).
 void release(const SimModel& m, SimData& d, OdeWorld& w, int body);
 /// The released payload leaves ODE as a free body; its separation's outcome is recorded.

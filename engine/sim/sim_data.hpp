@@ -5,7 +5,11 @@
 //
 // Life of an attached payload (DESIGN.md, "composite until needed"):
 //   composite  -- rides in the upper composite's mass properties (exactly rigid)
-//   jointed    -- from t_sep - pre_separation_window_s: its own ODE body on a fixed joint
+//   jointed    -- from t_sep - pre_separation_window_s: held by its fixed joint. The joint is
+//                 exactly rigid: the payload still rides in the composite, and the joint's
+//                 loads follow from the composite's motion (sim/stage_rigid_window.cpp). With
+//                 SimulationOptions::ode_windows (brute force, host-driven mode): its own ODE
+//                 body on an ODE fixed joint.
 //   released   -- from t_sep + t_act: joint destroyed, actuators push, a CubeSat slides on
 //                 its rail (ODE slider joint)
 //   free       -- actuators done and rail left: a free rigid body on its own clock (absolute
@@ -165,6 +169,8 @@ struct PayloadRuntime {
   SeparationResult result;
   /// Brute force: on its joint ahead of its window (it belongs to the stack).
   bool early = false;
+  /// The start of its pre-separation window, s (the grid of its joint-load samples).
+  double t_window_s = 0.0;
 };
 
 /// Brute force: the upper stage and the payloads that would ride in its composite (a payload
@@ -249,6 +255,8 @@ struct StepRecord {
   std::vector<ExternalLoads> loads;
   /// Each body's group during the step.
   std::vector<int> body_group;
+  /// The host's loads on each body over the step: force at its CoG and torque about it, ECI.
+  std::vector<ExternalLoads> body_host_loads;
 };
 
 /// All run-time state of a run.

@@ -34,6 +34,10 @@ struct SimulationOptions {
   /// before the free bodies' own clocks, dynamics/free_clock.hpp): the reference that their
   /// tests and benchmarks compare with. Brute force implies it.
   bool free_bodies_on_global_clock = false;
+  /// Each payload's pre-separation window in ODE, on a fixed joint stepped at separation_dt_s
+  /// (as before the rigid windows, sim/stage_rigid_window.cpp): the reference that their tests
+  /// compare the joint loads with. Brute force and host-driven mode imply it.
+  bool ode_windows = false;
 };
 
 /// The model of a run as the stages see it.

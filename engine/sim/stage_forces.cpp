@@ -96,11 +96,13 @@ void record_step_start(const SimModel& m, SimData& d, const OdeWorld& w, double 
   rec.loads[0].torque_body_nm = d.aocs.torque_body_nm;
   // host loads to their groups: force at the group's CoG and torque about it (ECI)
   d.host_group_loads.assign(d.groups.size(), ExternalLoads{});
+  rec.body_host_loads.assign(d.bodies.size(), ExternalLoads{});
   for (int b = 0; b < static_cast<int>(d.bodies.size()); ++b) {
     const ExternalLoads& h = d.host_loads[b];
     if (h.force_eci_n.isZero(0.0) && h.torque_body_nm.isZero(0.0)) continue;
     const int gi = d.bodies[b].group;
     const RigidState s = body_state_relative(d, b);
+    rec.body_host_loads[b] = {h.force_eci_n, s.quat_body_to_eci * h.torque_body_nm};
     ExternalLoads& gl = d.host_group_loads[gi];
     gl.force_eci_n += h.force_eci_n;
     gl.torque_body_nm += s.quat_body_to_eci * h.torque_body_nm +

@@ -108,9 +108,7 @@ void finish_separations(const SimModel& m, SimData& d, OdeWorld& w) {
   Group& us = d.groups[0];
   if (us.ode_body == kNoOde) return;
   for (int b = 1; b < n; ++b)
-    if (d.payloads[b].phase == PayloadPhase::kJointed ||
-        d.payloads[b].phase == PayloadPhase::kReleased)
-      return;
+    if (d.payloads[b].fixed != kNoOde || d.payloads[b].phase == PayloadPhase::kReleased) return;
   if (!m.options.host_driven) us.state = w.read_body(us.ode_body);
   w.remove_body(us.ode_body);
   us.ode_body = kNoOde;

@@ -76,6 +76,8 @@ void record_joint_loads(const SimModel& m, SimData& d, const OdeWorld& w, double
   if (!m.options.record_joint_loads) return;
   for (int b = 1; b < static_cast<int>(d.bodies.size()); ++b) {
     const PayloadRuntime& pr = d.payloads[b];
+    // (a rigid window's samples come from sim/stage_rigid_window.cpp)
+    if (pr.phase == PayloadPhase::kJointed && pr.fixed == kNoOde) continue;
     if (pr.phase != PayloadPhase::kJointed && pr.phase != PayloadPhase::kReleased) continue;
     if (pr.early) continue;
     const Group& pg = d.groups[d.bodies[b].group];

@@ -7,6 +7,7 @@
 //   stage_forces.cpp       drag, host loads; the held loads and gravity onto the ODE bodies
 //   stage_actuators.cpp    the separation springs' kicks
 //   stage_ode.cpp          one ODE step of the constrained bodies; joint loads
+//   stage_rigid_window.cpp the joint loads of payloads in rigid windows (in the composite)
 //   stage_free_flight.cpp  the groups outside ODE: the composite (RK4 over the step), each
 //                          free body on its own clock (nodes of its own grid, dense output)
 //   stage_handovers.cpp    rail exits, due actions, releases, bodies leaving ODE
@@ -76,6 +77,11 @@ void ode_step(const SimModel& m, SimData& d, OdeWorld& w, double t0_s, double t1
               const RigidState& host_t1);
 /// Samples the joint loads of the payloads in ODE at t_s.
 void record_joint_loads(const SimModel& m, SimData& d, const OdeWorld& w, double t_s);
+
+// --- rigid windows (stage_rigid_window.cpp) ------------------------------------------------
+/// After the step over [t0_s, t1_s]: the joint loads of the payloads in their rigid windows
+/// (riding in the composite), on each window's grid of separation_dt_s and at t1_s.
+void record_rigid_joint_loads(const SimModel& m, SimData& d, double t0_s, double t1_s);
 
 // --- free flight -------------------------------------------------------------------------
 /// Propagates every group outside ODE over [t0_s, t1_s] (the reference already advanced): the

@@ -52,6 +52,7 @@ bool step(const SimModel& m, SimData& d, OdeWorld& w, double t_limit) {
   d.t_s = t1;
   ++d.steps;
   check_state(m, d, t1);
+  record_rigid_joint_loads(m, d, t0, t1);
   if (ode) {
     record_joint_loads(m, d, w, t1);
     rail_exits(m, d, w, t1);

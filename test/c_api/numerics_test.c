@@ -55,8 +55,11 @@ int main(void) {
   free(text2);
 
   /* a finite but absurd host force on the upper stage while it is hosted in ODE (sat_a's
-   * window opens at 9.8 s): a numerical failure naming the body and the quantity, before ODE */
-  CHECK_STATUS(mast_create_from_json(base, &sim, err, sizeof err), MAST_OK);
+   * window on ODE's fixed joint opens at 9.8 s): a numerical failure naming the body and the
+   * quantity, before ODE */
+  text = replaced(base, "\"step\": {", "\"step\": {\"window_joint\": \"ode\", ");
+  CHECK_STATUS(mast_create_from_json(text, &sim, err, sizeof err), MAST_OK);
+  free(text);
   REQUIRE(sim != NULL);
   CHECK_STATUS(mast_advance_to(sim, 9.9), MAST_OK);
   {
@@ -149,7 +152,12 @@ int main(void) {
   free(text2);
   text2 = replaced(text, "\"t_end_s\": 60", "\"t_end_s\": 3000");
   free(text);
-  /* the payloads with the stage's ballistic coefficient (else the stage brakes into them) */
+  /* the payloads with the stage's ballistic coefficient (else the stage brakes into them); the
+   * run goes on past a contact (a payload's springs at 50 km up are no match for the drag) */
+  text = replaced(text2, "\"upper_stage\": {",
+                  "\"collision\": {\"continue_after_collision\": true}, \"upper_stage\": {");
+  free(text2);
+  text2 = text;
   text = replaced(text2, "\"name\": \"sat_a\",", "\"name\": \"sat_a\", \"drag_area_m2\": 1.5,");
   free(text2);
   text2 = replaced(text, "\"name\": \"nano_b\",", "\"name\": \"nano_b\", \"drag_area_m2\": 0.25,");

@@ -167,7 +167,8 @@ TEST_CASE("numerical faults: in a campaign a failed run is recorded and the othe
       CHECK((line.find("runaway") != std::string::npos ||
              line.find("non-finite") != std::string::npos));
     } else {
-      ok += line.find(",ok,") != std::string::npos;
+      // (a run that does not fail separates, or its payload is shot into the stage)
+      ok += line.find(",ok,") != std::string::npos || line.find(",collision,") != std::string::npos;
     }
   }
   CHECK(n == 12);

@@ -151,6 +151,7 @@ TEST_CASE("a Simulation reused for another run equals a new one bit for bit") {
   const auto run7 = apply_dispersions(*nominal, 3, 7, d);
   SimulationOptions o;
   o.record_joint_loads = false;
+  o.ode_windows = true;  // windows on ODE's fixed joints: the world holds bodies and joints
   Simulation reused(run0, o);
   // stop the first run mid-way, with bodies and joints in the world (a window is open)
   reused.advance_to(nominal->payloads[0].separation.t_sep_s - 0.05);

@@ -28,8 +28,12 @@ Momentum momentum(Demo& f) {
 
 }  // namespace
 
-TEST_CASE("start_window, release, to_free_flight: momentum and positions unchanged") {
+namespace {
+
+void handover_chain(bool ode_window) {
+  CAPTURE(ode_window);
   Demo f;
+  f.options.ode_windows = ode_window;
   const SimModel m = f.model();
   const int b = body_index(*f.sc, "mini_sat");
   REQUIRE(f.d.payloads[b].phase == PayloadPhase::kComposite);
@@ -41,9 +45,16 @@ TEST_CASE("start_window, release, to_free_flight: momentum and positions unchang
 
   start_window(m, f.d, f.w, b);
   CHECK(f.d.payloads[b].phase == PayloadPhase::kJointed);
-  CHECK(f.d.bodies[b].group != 0);
-  CHECK(f.d.groups[f.d.bodies[b].group].ode_body != kNoOde);
-  CHECK(f.d.groups[0].ode_body != kNoOde);  // the composite is in ODE with it
+  CHECK(rigid_windows(m) == !ode_window);
+  if (ode_window) {
+    CHECK(f.d.bodies[b].group != 0);
+    CHECK(f.d.groups[f.d.bodies[b].group].ode_body != kNoOde);
+    CHECK(f.d.groups[0].ode_body != kNoOde);  // the composite is in ODE with it
+  } else {
+    CHECK(f.d.bodies[b].group == 0);  // still in the composite
+    CHECK(f.d.groups[0].ode_body == kNoOde);
+    CHECK(f.w.body_count() == 0);
+  }
   const Momentum p1 = momentum(f);
   CHECK((p1.linear_kgmps - p0.linear_kgmps).norm() < 1e-9 * scale_l);
   CHECK((p1.angular_kgm2ps - p0.angular_kgm2ps).norm() < 1e-9 * scale_a);
@@ -57,6 +68,11 @@ TEST_CASE("start_window, release, to_free_flight: momentum and positions unchang
   release(m, f.d, f.w, b);
   CHECK(f.d.payloads[b].phase == PayloadPhase::kReleased);
   CHECK(f.d.payloads[b].fixed == kNoOde);
+  // out of either window: the payload and the composite in ODE, the payload where it was
+  CHECK(f.d.bodies[b].group != 0);
+  CHECK(f.d.groups[f.d.bodies[b].group].ode_body != kNoOde);
+  CHECK(f.d.groups[0].ode_body != kNoOde);
+  CHECK(f.d.payloads[b].result.attachment_drift_m < 1e-12);
   const Momentum p2 = momentum(f);
   CHECK((p2.linear_kgmps - p0.linear_kgmps).norm() < 1e-9 * scale_l);
   CHECK((p2.angular_kgm2ps - p0.angular_kgm2ps).norm() < 1e-9 * scale_a);
@@ -75,4 +91,13 @@ TEST_CASE("start_window, release, to_free_flight: momentum and positions unchang
   const RigidState us = body_state_relative(f.d, 0), pl = body_state_relative(f.d, b);
   const Vec3 w_us = us.quat_body_to_eci * us.rate_body_radps;
   CHECK((r.rel_vel_eci_mps - w_us.cross(pl.pos_m - us.pos_m)).norm() < 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("start_window, release, to_free_flight: momentum and positions unchanged") {
+  // an ODE window (the payload on ODE's fixed joint from its window on) and a rigid one (it
+  // rides in the composite until its release)
+  SUBCASE("ODE window") { handover_chain(true); }
+  SUBCASE("rigid window") { handover_chain(false); }
 }

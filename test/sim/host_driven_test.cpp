@@ -41,7 +41,10 @@ TEST_CASE("host-driven: fed the upper stage's own trajectory, the payloads follo
   // (ii) the kinematic stage turns on the chord rotation over an ODE step, where ODE turned the
   // dynamic one with its first-order update (O(h^2 w^2) per step).
   const auto sc = small_scenario(40.0);
-  Simulation normal(sc);
+  // host-driven mode holds a payload in its window on ODE's fixed joint: so does the reference
+  SimulationOptions o;
+  o.ode_windows = true;
+  Simulation normal(sc, o);
   std::vector<Sample> rec;
   while (!normal.finished()) {
     normal.step();

@@ -95,10 +95,13 @@ TEST_CASE("ode_step_guard: a non-finite or absurd input is refused before ODE se
 }
 
 TEST_CASE("ode_step_guard: a NaN load on a body in ODE stops the run with its name, not SIGABRT") {
-  // sat_a joins the upper composite's ODE body 0.2 s before its separation at 10 s
+  // sat_a joins the upper composite's ODE body 0.2 s before its separation at 10 s (a window on
+  // ODE's fixed joint)
   const mast::LoadResult r = mast::load_scenario_text(mast::test::small_campaign_scenario_json(""));
   REQUIRE(r.ok());
-  mast::Simulation sim(r.scenario);
+  mast::SimulationOptions o;
+  o.ode_windows = true;
+  mast::Simulation sim(r.scenario, o);
   sim.advance_to(9.9);
   sim.add_host_load(0, mast::Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0),
                     mast::Vec3::Zero());

@@ -264,25 +264,26 @@ TEST_CASE("hand-overs conserve momentum (1e-12); the whole separation conserves 
   sc->payloads[0].attachment->point_us_m = Vec3(0.3, 0.1, 1.0);
   sc->payloads[0].separation.actuators = {cosine(800.0, 2.0e4, Vec3(0.3, 0.1, 1.0))};
   Simulation sim(sc);
-  const double window_start = 5.0 - sc->sim.step.pre_separation_window_s;
-  sim.advance_to(window_start - 0.5);
+  // the payload rides in the composite through its (rigid) window and enters ODE at its release
+  const double t_release = 5.0 + sc->payloads[0].separation.t_act_s;
+  sim.advance_to(t_release - 0.5);
   auto rel_change = [](const Momentum& a, const Momentum& b) {
     return std::pair((a.linear_kgmps - b.linear_kgmps).norm(),
                      (a.angular_kgm2ps - b.angular_kgm2ps).norm() / a.angular_kgm2ps.norm());
   };
-  // composite -> jointed: the step that ends on the window start
+  // composite -> released: the step that ends on the release
   Momentum m0 = sim.total_momentum();
-  sim.advance_to(window_start);
+  sim.advance_to(t_release);
   CHECK(sim.body_in_ode(1));
   Momentum m1 = sim.total_momentum();
   auto [dl1, da1] = rel_change(m0, m1);
-  // jointed ... free: the whole separation through ODE
+  // released ... free: the whole separation through ODE
   while (sim.payload_phase(1) != PayloadPhase::kFree) sim.step();
   Momentum m2 = sim.total_momentum();
   const double scale = kPlMass * rel_velocity(sim).norm();
   auto [dl2, da2] = rel_change(m1, m2);
   // jointed/released -> free: the step in which the payload leaves ODE is a plain hand-over
-  MESSAGE("composite->jointed: |dp| " << dl1 << " kg m/s, dL/L " << da1
+  MESSAGE("composite->released: |dp| " << dl1 << " kg m/s, dL/L " << da1
                                       << "; through the separation: |dp|/scale " << dl2 / scale
                                       << ", dL/L " << da2);
   CHECK(dl1 < 1e-12 * scale);

@@ -253,10 +253,12 @@ TEST_CASE("saving a run's state is a copy of its data: a restored run continues 
   sc->upper_stage.initial_rate_body_radps = Vec3(5, 0.1, 0.2) * kDegToRad;
   sc->payloads.push_back(attached_payload("p", Vec3(0.3, 0.0, 1.8), 100.0));
   sc->payloads.push_back(free_payload("f", Vec3(1, 2, 3), Vec3(0.1, 0, 0)));
-  Simulation sim(sc);
+  SimulationOptions o;
+  o.ode_windows = true;
+  Simulation sim(sc, o);
   const SimData at_start = sim.data();
   sim.advance_to(99.5);
-  // the payload is in its window on its joint, in ODE: the world is not part of the data
+  // the payload is in its window on ODE's fixed joint: the world is not part of the data
   REQUIRE(sim.body_in_ode(1));
   CHECK_THROWS_AS(sim.restore(at_start), std::logic_error);
   sim.advance_to(300.0);

@@ -51,11 +51,13 @@ struct Result {
   bool in_ode_at_flyby;
 };
 
-Result run(bool window) {
+Result run(bool window, bool ode_windows) {
   const LoadResult r = load_scenario_text(scenario(window));
   for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
   REQUIRE(r.ok());
-  Simulation sim(r.scenario);
+  SimulationOptions o;
+  o.ode_windows = ode_windows;
+  Simulation sim(r.scenario, o);
   const int a = sim.body_index("ball_a"), b = sim.body_index("ball_b");
   // at the fly-by's time, is anything in ODE?
   sim.advance_to(27.0);
@@ -86,7 +88,8 @@ TEST_CASE("a fly-by of two free bodies during another payload's window: refined 
   REQUIRE(t_star > 26.3);
   REQUIRE(t_star < 28.3);
 
-  const Result with = run(true), without = run(false);
+  // the window on ODE's fixed joint (1 ms ODE steps through the fly-by), and rigid (no ODE)
+  const Result with = run(true, true), without = run(false, true), rigid = run(true, false);
   MESSAGE("analytic " << d_star << " m at " << t_star << " s; with the window " << with.min_m
                       << " m at " << with.t_min_s << " s; without " << without.min_m << " m at "
                       << without.t_min_s << " s");
@@ -97,4 +100,7 @@ TEST_CASE("a fly-by of two free bodies during another payload's window: refined 
   CHECK(std::abs(with.t_min_s - t_star) < 2e-3);
   CHECK(std::abs(without.min_m - d_star) < 1e-6);
   CHECK(std::abs(without.t_min_s - t_star) < 2e-3);
+  CHECK_FALSE(rigid.in_ode_at_flyby);
+  CHECK(std::abs(rigid.min_m - d_star) < 1e-6);
+  CHECK(std::abs(rigid.t_min_s - t_star) < 2e-3);
 }

@@ -42,7 +42,9 @@ TEST_CASE("a spinning composite's window in ODE: spin kept, joint force m w^2 d"
   const LoadResult r = load_scenario_text(kScenario);
   for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
   REQUIRE(r.ok());
-  Simulation sim(r.scenario);
+  SimulationOptions o;
+  o.ode_windows = true;  // (the default window is rigid: stage_rigid_window_test.cpp)
+  Simulation sim(r.scenario, o);
   const double w = 10.0 * kDegToRad;
   // the payload's CoG is 0.8 + 0.3 m out along x; the composite's CoG is m d_p / (M + m) out
   const double m = 60.0, big_m = 900.0, x_p = 1.1;
