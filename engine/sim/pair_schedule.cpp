@@ -11,6 +11,7 @@ void PairSchedule::reset(int bodies) {
   const size_t pairs = static_cast<size_t>(bodies) * static_cast<size_t>(std::max(bodies - 1, 0)) / 2;
   v_ref_.assign(static_cast<size_t>(bodies), Vec3::Zero());
   slack_.assign(static_cast<size_t>(bodies), kSlackMin_mps);
+  t_kick_.assign(static_cast<size_t>(bodies), -std::numeric_limits<double>::infinity());
   free_prev_.assign(static_cast<size_t>(bodies), 0);
   started_ = false;
   near_.clear();
@@ -52,12 +53,23 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
     const size_t s = static_cast<size_t>(i);
     const bool freed = free[s] && !free_prev_[s];
     free_prev_[s] = free[s];
-    if (started_ && !freed && (vel[s] - v_ref_[s]).norm() <= slack_[s]) continue;
+    const bool kick =
+        !started_ || freed || (vel[s] - v_ref_[s]).squaredNorm() > slack_[s] * slack_[s];
+    // (a slack grown by a separation, kept for a horizon: given back; the own slack is at
+    // least kSlackMin_mps)
+    if (!kick && (slack_[s] <= 2.0 * kSlackMin_mps || t - t_kick_[s] < kSlackHorizon_s)) continue;
+    const double own = kSlackMin_mps + tidal_per_s2_ * pos[s].norm() * kSlackHorizon_s;
+    const bool relax = !kick && slack_[s] > 2.0 * own;
+    if (!kick && !relax) continue;
     v_ref_[s] = vel[s];
-    slack_[s] = kSlackMin_mps + tidal_per_s2_ * pos[s].norm() * kSlackHorizon_s;
+    const bool again = kick && started_ && !freed && t - t_kick_[s] < kSlackGrow_s;
+    slack_[s] = again ? std::min(std::max(own, 2.0 * slack_[s]), std::max(own, kSlackMax_mps)) : own;
+    t_kick_[s] = t;
     ++kicks_;
+    // (a pair is monitored while one of its bodies is free: the others wait for that body's
+    // release, which kicks it)
     for (int j = 0; j < n_; ++j)
-      if (j != i) add(pair_index(std::min(i, j), std::max(i, j)));
+      if (j != i && (free[s] || free[static_cast<size_t>(j)])) add(pair_index(std::min(i, j), std::max(i, j)));
   }
   started_ = true;
   std::sort(due.begin(), due.end());

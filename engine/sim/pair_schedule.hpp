@@ -9,7 +9,12 @@
 // any of its pairs' checks, so a pair's relative velocity within E = 2 (slack_a + slack_b) of
 // the one checked. The slack is kSlackMin_mps plus the gravity-gradient drift over
 // kSlackHorizon_s at the body's distance from the reference point (tidal rate x distance x
-// horizon): near bodies keep a tight bound, far ones do not kick every second.
+// horizon): near bodies keep a tight bound, far ones do not kick every second. A body kicked
+// again within kSlackGrow_s (its springs pushing it, step after step of its separation; the
+// composite's recoil at each separation for the payloads still attached) takes
+// twice its last slack (at most kSlackMax_mps), so that a separation costs a few kicks and not
+// one per step; once it has kept within its slack for kSlackHorizon_s, a larger slack than its
+// own is given back (a kick: every pair of it is checked and its reference taken again).
 //
 // A pair is in its zone while its CoG distance is within Z (the largest CoG distance at which
 // any of its checks can fire: the report distance, the fly-by distance, the GJK distance, the
@@ -44,6 +49,9 @@ class PairSchedule {
   /// kSlackHorizon_s.
   static constexpr double kSlackMin_mps = 0.01;
   static constexpr double kSlackHorizon_s = 60.0;
+  /// A kick within this long of the body's last one doubles its slack, up to kSlackMax_mps.
+  static constexpr double kSlackGrow_s = 60.0;
+  static constexpr double kSlackMax_mps = 10.0;
 
   /// n bodies, pairs (a, b) with a < b in the monitor's order.
   void reset(int bodies);
@@ -71,6 +79,7 @@ class PairSchedule {
   int n_ = 0;
   std::vector<Vec3> v_ref_;
   std::vector<double> slack_;
+  std::vector<double> t_kick_;
   std::vector<char> free_prev_;
   double tidal_per_s2_ = 0.0;
   // pairs skipped inside their zones since the last output time
