@@ -31,6 +31,11 @@ class CsvLine {
     return *this;
   }
   const std::string& str() const { return row_; }
+  /// Appends the row to out and clears it.
+  void append_to(std::string& out) {
+    out += row_;
+    row_.clear();
+  }
   /// Writes the row and clears it; false when the write failed.
   bool write(std::FILE* f) {
     const bool ok = std::fwrite(row_.data(), 1, row_.size(), f) == row_.size();

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/orbital_elements.hpp"
+#include "output/csv_line.hpp"
 #include "output/geometry_json.hpp"
 #include "output/pair_samples_csv.hpp"
 #include "output/reapproach_json.hpp"
@@ -206,28 +207,31 @@ std::string separations_csv(const Simulation& sim) {
   return s.str();
 }
 
+// (the numbers as an ostream of that precision writes them, "%.Ng", with std::to_chars: the
+// 20,000 rows of a vega_ssms run's joint loads cost 10 % of the run through an ostringstream)
 std::string joint_loads_csv(const Simulation& sim) {
-  std::ostringstream s;
-  s.precision(10);
-  s << "t_s,payload,joint_active,force_body_x_n,force_body_y_n,force_body_z_n,"
-       "torque_interface_x_nm,torque_interface_y_nm,torque_interface_z_nm\n";
+  std::string out =
+      "t_s,payload,joint_active,force_body_x_n,force_body_y_n,force_body_z_n,"
+      "torque_interface_x_nm,torque_interface_y_nm,torque_interface_z_nm\n";
+  CsvLine row;
   for (const JointLoadSample& j : sim.joint_loads()) {
-    s << j.t_s << ',' << csv_field(sim.body_name(j.body)) << ',' << (j.joint_active ? 1 : 0);
-    for (int i = 0; i < 3; ++i) s << ',' << j.force_body_n[i];
-    for (int i = 0; i < 3; ++i) s << ',' << j.torque_interface_body_nm[i];
-    s << '\n';
+    row.general(j.t_s, 10).sep().text(csv_field(sim.body_name(j.body))).sep();
+    row.integer(j.joint_active ? 1 : 0);
+    for (int i = 0; i < 3; ++i) row.sep().general(j.force_body_n[i], 10);
+    for (int i = 0; i < 3; ++i) row.sep().general(j.torque_interface_body_nm[i], 10);
+    row.sep('\n').append_to(out);
   }
-  return s.str();
+  return out;
 }
 
 std::string actuator_forces_csv(const Simulation& sim) {
-  std::ostringstream s;
-  s.precision(12);
-  s << "t_s,payload,actuator,force_n,impulse_ns\n";
-  for (const ActuatorForceSample& a : sim.actuator_forces())
-    s << a.t_s << ',' << csv_field(sim.body_name(a.body)) << ',' << a.actuator << ',' << a.force_n
-      << ',' << a.impulse_ns << '\n';
-  return s.str();
+  std::string out = "t_s,payload,actuator,force_n,impulse_ns\n";
+  CsvLine row;
+  for (const ActuatorForceSample& a : sim.actuator_forces()) {
+    row.general(a.t_s, 12).sep().text(csv_field(sim.body_name(a.body))).sep().integer(a.actuator);
+    row.sep().general(a.force_n, 12).sep().general(a.impulse_ns, 12).sep('\n').append_to(out);
+  }
+  return out;
 }
 
 std::string summary_json(const Simulation& sim, const RunInfo& info) {
