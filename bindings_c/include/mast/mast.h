@@ -269,7 +269,8 @@ MAST_API mast_status mast_step(mast_sim* sim, int32_t n);
  *   most one step, <= coast_dt_s, behind: an event in between appears when a later call takes
  *   that step). mast_separate_now and host loads at such a time first take the step to t_s
  *   for real (the run then depends on where they act, as it must).
- * - In a separation window (bodies in ODE) the run's own step across t_s is taken and the
+ * - While bodies are in ODE (springs pushing, a CubeSat on its rail, a window with
+ *   window_joint "ode") the run's own step across t_s is taken and the
  *   states at t_s interpolated within it (cubic Hermite in position and velocity, slerp in
  *   attitude, linear in rate); the records then include that step (at most 1.5
  *   separation_dt_s ahead), and mast_separate_now and host loads act at its end.
@@ -600,7 +601,9 @@ MAST_API mast_status mast_aocs_command(const mast_sim* sim, struct mast_aocs_com
 
 /* Where a body is in its separation (mast_body_mass.phase; values fixed forever). */
 #define MAST_PHASE_COMPOSITE 0 /* rides rigidly in the upper composite (the upper stage too) */
-#define MAST_PHASE_JOINTED 1   /* its own body on its fixed joint, before release */
+#define MAST_PHASE_JOINTED 1   /* on its fixed joint in its pre-separation window, before release
+                                * (rigid, in the upper composite; with window_joint "ode" and in
+                                * host-driven mode its own ODE body) */
 #define MAST_PHASE_RELEASED 2  /* released: springs pushing, or on its dispenser rail */
 #define MAST_PHASE_FREE 3      /* free flight (also a body free from the start) */
 
