@@ -28,6 +28,8 @@
 //   rideshare (rideshare_bench.cpp)  scenarios/rideshare_150.json and its first 50 payloads:
 //                            CPU medians of 6000 s runs, their ratio, the pairs' calendar
 //                            against every pair at every update; --only rideshare alone
+//   distance (distance_bench.cpp)  shape_distance's CPU per call on pairs apart, near
+//                            contact, touching and overlapping; --only distance alone
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -53,6 +55,7 @@
 #include "mc/campaign.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
+#include "distance_bench.hpp"
 #include "rideshare_bench.hpp"
 #include "worst_case_bench.hpp"
 
@@ -482,7 +485,7 @@ double load_average() {
 
 int main(int argc, char** argv) {
   bool quick = false, baseline = true, worst_only = false, only_campaigns = false,
-       only_rideshare = false;
+       only_rideshare = false, only_distance = false;
   int worst_runs = 500;
   std::vector<std::string> worst_metrics = {"max_tip_off_rate_dps", "min_clearance_m"};
   std::string out = MAST_SOURCE_DIR "/bench/results.json";
@@ -507,8 +510,11 @@ int main(int argc, char** argv) {
     } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "rideshare") {
       ++i;
       only_rideshare = true;
+    } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "distance") {
+      ++i;
+      only_distance = true;
     } else {
-      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--worst-metric M] [--out FILE] | --only campaigns|rideshare [--quick] [--out FILE]\n");
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--worst-metric M] [--out FILE] | --only campaigns|rideshare|distance [--quick] [--out FILE]\n");
       return 64;
     }
   }
@@ -519,6 +525,15 @@ int main(int argc, char** argv) {
   if (only_campaigns) {
     if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_campaigns.json";
     results["campaigns"] = mast_bench_campaign_cases(quick);
+    results["host"]["load_average_1min_at_end"] = load_average();
+    std::ofstream(out) << results.dump(2) << "\n";
+    std::printf("\nresults in %s\n", out.c_str());
+    return 0;
+  }
+  if (only_distance) {
+    if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_distance.json";
+    std::printf("shape_distance: CPU per call, one core\n");
+    results["distance"] = mast::bench::distance_cases(quick ? 3 : 5);
     results["host"]["load_average_1min_at_end"] = load_average();
     std::ofstream(out) << results.dump(2) << "\n";
     std::printf("\nresults in %s\n", out.c_str());

@@ -5,186 +5,146 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/gjk.hpp"
+
 namespace mast {
 
 namespace {
 
-// gjk iteration cap, support points per query: flat contacts need under 15, curved ones near
-// contact (cylinder rim to rim) up to about 80 for 1e-9 m
-constexpr int kMaxIterations = 128;
-// relative part of the stopping tolerance
-constexpr double kRelTolerance = 1e-12;
-// round-off of a support-point coordinate, relative to the largest one seen
-constexpr double kRoundOff = 16.0 * std::numeric_limits<double>::epsilon();
+using gjk::Frame;
 
-// one vertex of the simplex: a point of the Minkowski difference a - b and the two support
-// points it came from (a's relative to a's origin, b's relative to b's origin)
-struct Vertex {
-  Vec3 w;
-  Vec3 a;
-  Vec3 b;
-};
-
-// the closest point of a simplex to the origin: the vertices it uses and their weights
-struct Closest {
-  int n = 0;
-  std::array<int, 4> idx{};
-  std::array<double, 4> lambda{};
-  Vec3 v = Vec3::Zero();
-  double vv = std::numeric_limits<double>::infinity();
-};
-
-Closest closest_vertex(const Vec3* s, int i) {
-  Closest c;
-  c.n = 1;
-  c.idx[0] = i;
-  c.lambda[0] = 1.0;
-  c.v = s[i];
-  c.vv = c.v.squaredNorm();
-  return c;
-}
-
-// closest point of the segment s[i0] s[i1]
-Closest closest_segment(const Vec3* s, int i0, int i1) {
-  // measured from the end nearer the origin, so that round-off scales with its distance
-  if (s[i1].squaredNorm() < s[i0].squaredNorm()) std::swap(i0, i1);
-  const Vec3 t = s[i1] - s[i0];
-  const double tt = t.squaredNorm();
-  // weight of s[i1] times tt
-  const double l1 = -s[i0].dot(t);
-  if (!(tt > 0.0) || l1 <= 0.0) return closest_vertex(s, i0);
-  if (l1 >= tt) return closest_vertex(s, i1);
-  Closest c;
-  c.n = 2;
-  c.idx = {i0, i1, 0, 0};
-  c.lambda[1] = l1 / tt;
-  c.lambda[0] = 1.0 - c.lambda[1];
-  c.v = s[i0] + c.lambda[1] * t;
-  c.vv = c.v.squaredNorm();
-  return c;
-}
-
-// closest point of the triangle s[i0] s[i1] s[i2]
-Closest closest_triangle(const Vec3* s, int i0, int i1, int i2) {
-  const std::array<int, 3> i = {i0, i1, i2};
-  // the normal from the two shorter edges, at the vertex o opposite the longest: accurate in
-  // direction even for a sliver, which near contact is what the next search direction needs
-  std::array<double, 3> len2;
-  for (int k = 0; k < 3; ++k) len2[k] = (s[i[(k + 2) % 3]] - s[i[(k + 1) % 3]]).squaredNorm();
-  const int o = static_cast<int>(std::max_element(len2.begin(), len2.end()) - len2.begin());
-  const Vec3& so = s[i[o]];
-  const Vec3 n = (s[i[(o + 1) % 3]] - so).cross(s[i[(o + 2) % 3]] - so);
-  const double nn = n.squaredNorm();
-  const double ee = len2[o];
-  std::array<double, 3> c = {0.0, 0.0, 0.0};
-  // a degenerate triangle (sine of its angles below 1e-10) is handled by its edges
-  const bool flat = !(nn > 1e-20 * ee * ee);
-  if (!flat) {
-    // the origin's projection onto the plane, and the signed areas opposite each vertex
-    // (the plane's offset from the vertex nearest the origin, for the same reason)
-    int near = 0;
-    for (int k = 1; k < 3; ++k)
-      if (s[i[k]].squaredNorm() < s[i[near]].squaredNorm()) near = k;
-    const Vec3 p = n * (n.dot(s[i[near]]) / nn);
-    for (int k = 0; k < 3; ++k) c[k] = n.dot((s[i[(k + 1) % 3]] - p).cross(s[i[(k + 2) % 3]] - p));
-    if (c[0] > 0.0 && c[1] > 0.0 && c[2] > 0.0) {
-      Closest r;
-      r.n = 3;
-      const double sum = c[0] + c[1] + c[2];
-      for (int k = 0; k < 3; ++k) {
-        r.idx[k] = i[k];
-        r.lambda[k] = c[k] / sum;
-      }
-      // the projection itself, not sum lambda s: its direction is the accurate normal
-      r.v = p;
-      r.vv = p.squaredNorm();
-      return r;
-    }
-  }
-  // outside: the closest point is on an edge facing the origin
-  Closest best;
-  for (int k = 0; k < 3; ++k) {
-    if (!flat && c[k] > 0.0) continue;
-    const Closest e = closest_segment(s, i[(k + 1) % 3], i[(k + 2) % 3]);
-    if (e.vv < best.vv) best = e;
-  }
-  return best;
-}
-
-// signed volume (times 6) of the tetrahedron p0 p1 p2 p3
-double signed_volume(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
-  return (p1 - p0).dot((p2 - p0).cross(p3 - p0));
-}
-
-// closest point of the tetrahedron s[0..3]; n == 4 when the origin is inside
-Closest closest_tetrahedron(const Vec3* s) {
-  const double det = signed_volume(s[0], s[1], s[2], s[3]);
-  const Vec3 o = Vec3::Zero();
-  // signed volumes with the origin in place of each vertex
-  const std::array<double, 4> c = {
-      signed_volume(o, s[1], s[2], s[3]), signed_volume(s[0], o, s[2], s[3]),
-      signed_volume(s[0], s[1], o, s[3]), signed_volume(s[0], s[1], s[2], o)};
-  double ee = 0.0;
-  for (int k = 1; k < 4; ++k) ee = std::max(ee, (s[k] - s[0]).squaredNorm());
-  const bool flat = !(std::abs(det) > 1e-10 * ee * std::sqrt(ee));
-  if (!flat) {
-    bool inside = true;
-    for (double ck : c) inside = inside && ck * det > 0.0;
-    if (inside) {
-      Closest r;
-      r.n = 4;
-      for (int k = 0; k < 4; ++k) {
-        r.idx[k] = k;
-        r.lambda[k] = c[k] / det;
-      }
-      r.vv = 0.0;
-      return r;
-    }
-  }
-  // outside: the closest point is on a face facing the origin
-  Closest best;
-  for (int k = 0; k < 4; ++k) {
-    if (!flat && c[k] * det > 0.0) continue;
-    const Closest f = closest_triangle(s, (k + 1) % 4, (k + 2) % 4, (k + 3) % 4);
-    if (f.vv < best.vv) best = f;
-  }
-  return best;
-}
-
-Closest closest_simplex(const Vec3* s, int n) {
-  switch (n) {
-    case 1:
-      return closest_vertex(s, 0);
-    case 2:
-      return closest_segment(s, 0, 1);
-    case 3:
-      return closest_triangle(s, 0, 1, 2);
-    default:
-      return closest_tetrahedron(s);
-  }
-}
-
-// a placed shape with its rotation as a matrix; a sphere is its centre point (the core) plus
-// a margin, so that gjk meets no curved surface there and sphere contacts come out exact
-struct Frame {
-  const Shape* shape;
-  Mat3 rot;
-  double margin_m;
-};
-
-Frame make_frame(const PlacedShape& p) {
-  const bool ball = p.shape->kind == ShapeKind::kSphere;
-  return {p.shape, p.quat.toRotationMatrix(), ball ? p.shape->radius_m : 0.0};
-}
-
-// support point of the core relative to the shape's origin, world axes
-Vec3 support_relative(const Frame& f, const Vec3& d) {
-  if (f.margin_m > 0.0) return Vec3::Zero();
-  return f.rot * shape_support_local(*f.shape, f.rot.transpose() * d);
-}
+// the offset beyond the estimated depth by which an overlapping b is moved out along a trial
+// normal, m: small against the radii of curvature met (cm and up), so that the normal of the
+// moved pair is close to that of the least translation, large against round-off
+constexpr double kOutsideM = 1e-6;
+// alternating nearest points: steps at most (they finish at once where one of the closest
+// features is a corner or flat; between two curved ones at a small gap they crawl, but there
+// GJK has met its bounds already)
+constexpr int kMaxRefineSteps = 64;
 
 bool pose_finite(const PlacedShape& p) {
   return all_finite(p.pos_m) && p.quat.coeffs().allFinite();
+}
+
+// two placed shapes in a's origin frame: a at the origin, b's origin at -r
+struct Pair {
+  Frame fa;
+  Frame fb;
+  Vec3 r = Vec3::Zero();
+  // both have closed-form nearest points (every kind but the convex hull)
+  bool projects = false;
+
+  // the gap along unit u (from a to b) between the support planes of the whole shapes
+  // normal to u: a lower bound on the signed distance, equal to it at the best u
+  double separation(const Vec3& u) const {
+    const Vec3 w = gjk::support_relative(fa, u) - gjk::support_relative(fb, -u) + r;
+    return -u.dot(w) - fa.margin_m - fb.margin_m;
+  }
+  // the nearest points of the cores (a sphere's is its centre), a's origin frame
+  Vec3 nearest_a(const Vec3& p) const {
+    if (fa.margin_m > 0.0) return Vec3::Zero();
+    return fa.rot * shape_closest_point_local(*fa.shape, fa.rot.transpose() * p);
+  }
+  Vec3 nearest_b(const Vec3& p) const {
+    if (fb.margin_m > 0.0) return -r;
+    return fb.rot * shape_closest_point_local(*fb.shape, fb.rot.transpose() * (p + r)) - r;
+  }
+};
+
+// Alternating nearest points on the shapes' own geometry from a pair pa (of a), pb (of b) of
+// separated shapes' cores (a sphere's centre, the whole shape otherwise; lower_m a lower bound
+// on the cores' distance), a's origin frame: each step keeps a pair of points of the cores
+// (|pb - pa| an upper bound on their distance) and tests the gap along its direction (a lower
+// bound), until they agree within tolerance_m. Where GJK stalls (a curved edge against a
+// corner or a face, whose support points jump across the normal) this converges at once or
+// linearly, and its points are exact.
+void refine_apart(const Pair& p, Vec3& pa, Vec3& pb, double& lower_m, Vec3& lower_dir,
+                  double tolerance_m) {
+  double best = (pb - pa).norm();
+  // the gap along the pair's own direction, which may be the better lower bound
+  const double margin_m = p.fa.margin_m + p.fb.margin_m;
+  auto test_direction = [&](const Vec3& qa, const Vec3& qb, double d) {
+    const Vec3 u = (qb - qa) / d;
+    const double sep_m = p.separation(u) + margin_m;
+    if (sep_m > lower_m) {
+      lower_m = sep_m;
+      lower_dir = u;
+    }
+  };
+  if (best > 0.0) test_direction(pa, pb, best);
+  for (int k = 0; k < kMaxRefineSteps; ++k) {
+    if (best - lower_m <= std::max(tolerance_m, 1e-12 * best)) return;
+    const Vec3 qb = p.nearest_b(pa);
+    const Vec3 qa = p.nearest_a(qb);
+    const double d = (qb - qa).norm();
+    if (d > 0.0) test_direction(qa, qb, d);
+    if (!(d < best)) return;
+    pa = qa;
+    pb = qb;
+    best = d;
+    if (d == 0.0) return;
+  }
+}
+
+// GJK's closest points of the cores, a's origin frame, and its lower bound on their
+// distance; false when the cores are not apart by more than the margins
+struct Apart {
+  Vec3 pa;
+  Vec3 pb;
+  double lower_m;
+  Vec3 lower_dir;
+  int iterations;
+};
+bool closest_apart(const Pair& p, double tolerance_m, Apart* out) {
+  const gjk::Result g = gjk::run(p.fa, p.fb, p.r, tolerance_m);
+  out->iterations = g.iterations;
+  const double core_m = g.v.norm();
+  const double margin_m = p.fa.margin_m + p.fb.margin_m;
+  if (g.touching || !(core_m > margin_m)) return false;
+  out->pa = g.pa;
+  out->pb = g.pb - p.r;
+  out->lower_m = g.lower_m;
+  out->lower_dir = g.lower_dir;
+  return true;
+}
+
+// Overlapping shapes: the least translation of b that separates them, from the normal
+// estimate u (from a to b): b moved out along u by the depth there plus kOutsideM, the
+// normal of the moved pair's closest points is the next estimate; the depth along each,
+// max over a - b (the support gap), is an upper bound on the least translation and equal to
+// it at its normal. Converges to the least translation when the two features' normal cones
+// share one direction (a face, a cylinder side or a sphere on anything; two rims or edges
+// crossing), each step shrinking the normal's error by about (depth + kOutsideM) / (radius
+// of curvature). Returns the depth, and sets u to its normal and c to the contact position.
+double least_translation(const Pair& p, Vec3& u, Vec3& c, double tolerance_m) {
+  double depth_m = -p.separation(u);
+  for (int k = 0; k < 24; ++k) {
+    const double t = depth_m + kOutsideM;
+    Pair moved = p;
+    moved.r = p.r - t * u;
+    Apart q;
+    if (!closest_apart(moved, 1e-3 * tolerance_m, &q)) break;
+    if (p.projects) refine_apart(moved, q.pa, q.pb, q.lower_m, q.lower_dir, 1e-6 * tolerance_m);
+    const double d = (q.pb - q.pa).norm();
+    if (!(d > p.fa.margin_m + p.fb.margin_m) || !(q.lower_dir.norm() > 0.0)) break;
+    // the normal of the best support planes or of the pair (whose points may slide along a
+    // face), whichever overlaps less in place
+    Vec3 nu = q.lower_dir;
+    double depth_nu = -p.separation(nu);
+    const Vec3 along = (q.pb - q.pa) / d;
+    if (-p.separation(along) < depth_nu) {
+      nu = along;
+      depth_nu = -p.separation(along);
+    }
+    if (!(depth_nu < depth_m)) break;
+    const double gain = depth_m - depth_nu;
+    depth_m = depth_nu;
+    // the moved b's point back in place, the cores' points moved out to the surfaces
+    c = 0.5 * (q.pa + p.fa.margin_m * along + q.pb - p.fb.margin_m * along - t * u);
+    u = nu;
+    if (gain <= 1e-3 * tolerance_m) break;
+  }
+  return depth_m;
 }
 
 }  // namespace
@@ -196,103 +156,79 @@ DistanceResult shape_distance(const PlacedShape& a, const PlacedShape& b, double
     out.distance_m = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
-  const Frame fa = make_frame(a);
-  const Frame fb = make_frame(b);
-  const double margin_m = fa.margin_m + fb.margin_m;
+  Pair pair;
+  pair.fa = gjk::make_frame(a);
+  pair.fb = gjk::make_frame(b);
   // a - b is built from origin-relative support points, so that large positions cancel once
-  const Vec3 r = a.pos_m - b.pos_m;
-  auto support = [&](const Vec3& d) {
-    Vertex x;
-    x.a = support_relative(fa, d);
-    x.b = support_relative(fb, -d);
-    x.w = (x.a - x.b) + r;
-    return x;
-  };
-
-  std::array<Vertex, 4> simplex;
-  std::array<double, 4> lambda = {1.0, 0.0, 0.0, 0.0};
-  int n = 1;
-  simplex[0] = support(r.squaredNorm() > 0.0 ? Vec3(-r) : Vec3(-Vec3::UnitX()));
-  out.iterations = 1;
-  Vec3 v = simplex[0].w;
-  double w_max = std::max(simplex[0].w.norm(), r.norm());
-  bool touching = false;
-
-  while (true) {
-    const double vv = v.squaredNorm();
-    const double v_norm = std::sqrt(vv);
-    const double floor_m = kRoundOff * w_max;
-    // the origin is within round-off of the simplex: the shapes touch or overlap
-    if (v_norm <= floor_m) {
-      touching = true;
-      break;
-    }
-    if (out.iterations >= kMaxIterations) break;
-    const Vertex x = support(-v);
-    ++out.iterations;
-    w_max = std::max(w_max, x.w.norm());
-    // upper bound |v| minus lower bound v.w / |v|: both points then lie within it of their
-    // support planes normal to v
-    const double gap_m = (vv - v.dot(x.w)) / v_norm;
-    if (gap_m <= std::max({tolerance_m, kRelTolerance * v_norm, kRoundOff * w_max})) break;
-    // a repeated support point cannot improve the simplex
-    bool repeated = false;
-    for (int k = 0; k < n; ++k)
-      repeated = repeated || (x.w - simplex[k].w).squaredNorm() <= floor_m * floor_m;
-    if (repeated) break;
-
-    // the simplex with the new point, then its closest point to the origin
-    std::array<Vec3, 4> w;
-    for (int k = 0; k < n; ++k) w[k] = simplex[k].w;
-    w[n] = x.w;
-    const Closest c = closest_simplex(w.data(), n + 1);
-    if (c.n == 4) {
-      touching = true;
-      break;
-    }
-    // no decrease (round-off or cycling): keep the previous, better simplex
-    if (!(c.vv < vv)) break;
-    std::array<Vertex, 4> kept;
-    for (int k = 0; k < c.n; ++k) {
-      kept[k] = c.idx[k] == n ? x : simplex[c.idx[k]];
-      lambda[k] = c.lambda[k];
-    }
-    n = c.n;
-    simplex = kept;
-    v = c.v;
-  }
-
-  Vec3 pa = Vec3::Zero();
-  Vec3 pb = Vec3::Zero();
-  for (int k = 0; k < n; ++k) {
-    pa += lambda[k] * simplex[k].a;
-    pb += lambda[k] * simplex[k].b;
-  }
+  pair.r = a.pos_m - b.pos_m;
+  pair.projects = has_closest_point(*a.shape) && has_closest_point(*b.shape);
+  const Frame& fa = pair.fa;
+  const Frame& fb = pair.fb;
+  const double margin_m = fa.margin_m + fb.margin_m;
+  const gjk::Result g = gjk::run(fa, fb, pair.r, tolerance_m);
+  out.iterations = g.iterations;
+  const Vec3& v = g.v;
   const double core_m = v.norm();
   // the cores are apart by more than the margins: move the points out by them along v
-  if (!touching && core_m > margin_m) {
+  if (!g.touching && core_m > margin_m) {
     const Vec3 u = v / core_m;
-    out.point_a_m = a.pos_m + pa - fa.margin_m * u;
-    out.point_b_m = b.pos_m + pb + fb.margin_m * u;
+    out.point_a_m = a.pos_m + g.pa - fa.margin_m * u;
+    out.point_b_m = b.pos_m + g.pb + fb.margin_m * u;
     out.distance_m = core_m - margin_m;
-    return out;
+    if (g.converged || !pair.projects) return out;
+    // GJK stalled before its bounds met: the shapes' own nearest points from there
+    Vec3 pa = g.pa;
+    Vec3 pb = g.pb - pair.r;
+    double lower_m = g.lower_m;
+    Vec3 lower_dir = g.lower_dir;
+    refine_apart(pair, pa, pb, lower_m, lower_dir, tolerance_m);
+    const double d = (pb - pa).norm();
+    if (d > margin_m) {
+      const Vec3 n = (pb - pa) / d;
+      out.point_a_m = a.pos_m + (pa + fa.margin_m * n);
+      out.point_b_m = b.pos_m + (pb - fb.margin_m * n + pair.r);
+      out.distance_m = d - margin_m;
+      return out;
+    }
+    // a common point: touching
   }
   // touching or overlapping: the surface points along v as a fallback, when MPR sees no overlap
   const Vec3 u = core_m > 0.0 ? Vec3(v / core_m) : Vec3::Zero();
-  out.point_a_m = a.pos_m + pa - fa.margin_m * u;
-  out.point_b_m = b.pos_m + pb + fb.margin_m * u;
+  out.point_a_m = a.pos_m + g.pa - fa.margin_m * u;
+  out.point_b_m = b.pos_m + g.pb + fb.margin_m * u;
   out.distance_m = 0.0;
-
-  // overlapping: minus the depth, with the points on either side of the contact position
   out.intersecting = true;
-  const Penetration p = shapes_penetration(a, b);
-  if (!p.intersecting) {
+
+  // overlapping: MPR's normal (from a to b), in a's origin frame, then the least translation
+  const Penetration p = shapes_penetration(PlacedShape{a.shape, Vec3::Zero(), a.quat},
+                                           PlacedShape{b.shape, -pair.r, b.quat});
+  if (!p.intersecting || !(p.direction.norm() > 0.0)) {
     // touching within round-off, and MPR sees no overlap
     return out;
   }
-  out.distance_m = -p.depth_m;
-  out.point_a_m = p.position_m + 0.5 * p.depth_m * p.direction;
-  out.point_b_m = p.position_m - 0.5 * p.depth_m * p.direction;
+  // the start: of MPR's normal, GJK's last ones and the shapes' face normals, the one along
+  // which they overlap least
+  Vec3 n = p.direction.normalized();
+  std::array<Vec3, 14> starts;
+  int count = 0;
+  starts[count++] = core_m > 0.0 ? Vec3(-v / core_m) : Vec3::Zero();
+  starts[count++] = g.lower_dir;
+  for (const Frame* f : {&fa, &fb}) {
+    const ShapeKind k = f->shape->kind;
+    if (k == ShapeKind::kSphere || k == ShapeKind::kConvexHull) continue;
+    // a box's three face normals, the axis of the others
+    for (int axis = k == ShapeKind::kBox ? 0 : 2; axis < 3; ++axis)
+      for (double sign : {1.0, -1.0}) starts[count++] = sign * f->rot.col(axis);
+  }
+  for (int k = 0; k < count; ++k)
+    if (starts[k].norm() > 0.0 && pair.separation(starts[k]) > pair.separation(n)) n = starts[k];
+  Vec3 c = p.position_m;
+  const double depth_m = least_translation(pair, n, c, tolerance_m);
+  // touching after all: within the tolerance, the points where GJK left them
+  if (!(depth_m > 0.0)) return out;
+  out.distance_m = -depth_m;
+  out.point_a_m = a.pos_m + (c + 0.5 * depth_m * n);
+  out.point_b_m = a.pos_m + (c - 0.5 * depth_m * n);
   return out;
 }
 

@@ -2,7 +2,9 @@
 
 #include <ccd/ccd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mast {
 
@@ -32,7 +34,9 @@ Vec3 radial_dir(const Vec3& d) {
   return n > 0.0 ? Vec3(d.x() / n, d.y() / n, 0.0) : Vec3::UnitX();
 }
 
-double sgn(double v) { return v >= 0.0 ? 1.0 : -1.0; }
+double sgn(double v) {
+  return v >= 0.0 ? 1.0 : -1.0;
+}
 
 }  // namespace
 
@@ -83,6 +87,73 @@ Vec3 shape_support_local(const Shape& s, const Vec3& d) {
     }
   }
   return Vec3::Zero();
+}
+
+namespace {
+
+// the point of the convex polygon q[0..n) (counter-clockwise) nearest to p, in 2D
+Eigen::Vector2d closest_in_polygon(const Eigen::Vector2d* q, int n, const Eigen::Vector2d& p) {
+  bool inside = true;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d out = p;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector2d& a = q[k];
+    const Eigen::Vector2d e = q[(k + 1) % n] - a;
+    const Eigen::Vector2d ap = p - a;
+    // a degenerate edge (a frustum's apex) is one of its end points
+    if (!(e.squaredNorm() > 0.0)) continue;
+    // outside this edge's line
+    if (e.x() * ap.y() - e.y() * ap.x() < 0.0) inside = false;
+    const double t = std::clamp(ap.dot(e) / e.squaredNorm(), 0.0, 1.0);
+    const Eigen::Vector2d c = a + t * e;
+    const double d = (p - c).squaredNorm();
+    if (d < best) {
+      best = d;
+      out = c;
+    }
+  }
+  return inside ? p : out;
+}
+
+}  // namespace
+
+Vec3 shape_closest_point_local(const Shape& s, const Vec3& p) {
+  switch (s.kind) {
+    case ShapeKind::kBox:
+      return p.cwiseMax(-0.5 * s.size_m).cwiseMin(0.5 * s.size_m);
+    case ShapeKind::kSphere: {
+      const double n = p.norm();
+      return n > s.radius_m ? Vec3(p * (s.radius_m / n)) : p;
+    }
+    case ShapeKind::kCylinder: {
+      // a disc times a segment: the nearest point of each
+      const double rho = std::hypot(p.x(), p.y());
+      const double k = rho > s.radius_m ? s.radius_m / rho : 1.0;
+      return Vec3(k * p.x(), k * p.y(), std::clamp(p.z(), -0.5 * s.height_m, 0.5 * s.height_m));
+    }
+    case ShapeKind::kHexPrism: {
+      // a hexagon times a segment
+      Eigen::Vector2d q[6];
+      for (int k = 0; k < 6; ++k)
+        q[k] = s.radius_m * Eigen::Vector2d(std::cos(k * kPi / 3.0), std::sin(k * kPi / 3.0));
+      const Eigen::Vector2d c = closest_in_polygon(q, 6, Eigen::Vector2d(p.x(), p.y()));
+      return Vec3(c.x(), c.y(), std::clamp(p.z(), -0.5 * s.height_m, 0.5 * s.height_m));
+    }
+    case ShapeKind::kConeFrustum: {
+      // a solid of revolution: the nearest point of its meridian section (a trapezoid in
+      // radius and height), turned back to p's meridian
+      const double rho = std::hypot(p.x(), p.y());
+      const double hh = 0.5 * s.height_m;
+      const Eigen::Vector2d q[4] = {
+          {0.0, -hh}, {s.radius_bottom_m, -hh}, {s.radius_top_m, hh}, {0.0, hh}};
+      const Eigen::Vector2d c = closest_in_polygon(q, 4, Eigen::Vector2d(rho, p.z()));
+      const Vec3 dir = rho > 0.0 ? Vec3(p.x() / rho, p.y() / rho, 0.0) : Vec3::UnitX();
+      return c.x() * dir + Vec3(0, 0, c.y());
+    }
+    case ShapeKind::kConvexHull:
+      return p;
+  }
+  return p;
 }
 
 Vec3 shape_support_world(const PlacedShape& p, const Vec3& d) {
@@ -181,8 +252,7 @@ std::string shape_violation(const Shape& s) {
       if (!(s.radius_m > 0.0)) return "radius_m must be > 0";
       return s.height_m > 0.0 ? "" : "height_m must be > 0";
     case ShapeKind::kConeFrustum:
-      if (!(s.radius_bottom_m >= 0.0) || !(s.radius_top_m >= 0.0))
-        return "radii must be >= 0";
+      if (!(s.radius_bottom_m >= 0.0) || !(s.radius_top_m >= 0.0)) return "radii must be >= 0";
       if (!(s.radius_bottom_m + s.radius_top_m > 0.0)) return "one radius must be > 0";
       return s.height_m > 0.0 ? "" : "height_m must be > 0";
     case ShapeKind::kConvexHull:

@@ -35,6 +35,13 @@ struct Shape {
 /// The support point of a shape in direction d (shape frame): the farthest point along d.
 Vec3 shape_support_local(const Shape& s, const Vec3& d);
 
+/// The point of a shape nearest to p (shape frame), p itself when inside. Closed-form for
+/// every kind but the convex hull (has_closest_point false), for which it returns p.
+Vec3 shape_closest_point_local(const Shape& s, const Vec3& p);
+inline bool has_closest_point(const Shape& s) {
+  return s.kind != ShapeKind::kConvexHull;
+}
+
 /// A shape placed in the world: body pose (relative-frame position of the body-frame origin
 /// and orientation body -> ECI) composed with the shape's placement.
 struct PlacedShape {
@@ -46,7 +53,9 @@ struct PlacedShape {
 /// Support point in world coordinates.
 Vec3 shape_support_world(const PlacedShape& p, const Vec3& d);
 /// Centre (origin of the shape frame) in world coordinates.
-inline Vec3 shape_center_world(const PlacedShape& p) { return p.pos_m; }
+inline Vec3 shape_center_world(const PlacedShape& p) {
+  return p.pos_m;
+}
 
 /// Radius of the smallest sphere about the shape-frame origin that encloses the shape, m.
 double shape_bounding_radius(const Shape& s);
