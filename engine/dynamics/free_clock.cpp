@@ -3,123 +3,155 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/dop853_table.hpp"
 #include "dynamics/hermite.hpp"
 
 namespace mast {
 
-namespace {
-
-Vec4 as_vec4(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
-
-// Euler's equations: I w' = T - w x I w
-Vec3 rate_dot(const Vec3& w, const InertialParams& ip, const Vec3& torque_body) {
-  return ip.inv_inertia_per_kgm2 * (torque_body - w.cross(ip.inertia_kgm2 * w));
+Vec3 trans_load_accel(const TransLoads& l, double t, const Vec3& r, const Vec3& v) {
+  if (!(l.drag_k_m2pkg > 0.0)) return l.force_per_kg;
+  const double rho = std::max(0.0, l.rho0_kgpm3 + l.rho_slope_kgpm3ps * (t - l.t_rho_s));
+  const Vec3 v_rel = v - Vec3(0.0, 0.0, l.earth_rate_radps).cross(r);
+  return l.force_per_kg - (l.drag_k_m2pkg * rho * v_rel.norm()) * v_rel;
 }
 
-Vec3 accel(const Vec3& r, const GravityField& g, const Vec3& force_per_kg) {
-  return gravity_accel(r, g) + force_per_kg;
+namespace {
+
+Vec3 accel(double t, const Vec3& r, const Vec3& v, const GravityField& g, const TransLoads& l) {
+  return gravity_accel(r, g) + trans_load_accel(l, t, r, v);
 }
 
 }  // namespace
 
-double free_node_step_s(double coarse_dt_s, double rate_radps) {
-  const double by_step = std::ceil(coarse_dt_s / kMaxNodeStep_s - 1e-9);
-  const double by_turn = std::ceil(rate_radps * coarse_dt_s / kMaxNodeTurn_rad);
-  const double k = std::max(1.0, std::max(by_step, by_turn));
-  return coarse_dt_s / k;
+double trans_try(double t0, const Vec3& r0, const Vec3& v0, const Vec3& a0, double h,
+               const GravityField& g, const TransLoads& l, Vec3& r1, Vec3& v1) {
+  using namespace dop853;
+  Vec3 kr[kStages], kv[kStages];
+  kr[0] = v0;
+  kv[0] = a0;
+  for (int i = 1; i <= kStages; ++i) {
+    Vec3 dr = Vec3::Zero(), dv = Vec3::Zero();
+    for (int j = 0; j < i; ++j) {
+      const double a = kA[i][j];
+      if (a == 0.0) continue;
+      dr += a * kr[j];
+      dv += a * kv[j];
+    }
+    const Vec3 r = r0 + h * dr, v = v0 + h * dv;
+    if (i == kStages) {
+      r1 = r;
+      v1 = v;
+      break;
+    }
+    kr[i] = v;
+    kv[i] = accel(t0 + kC[i] * h, r, v, g, l);
+  }
+  Vec3 e5r = Vec3::Zero(), e5v = Vec3::Zero(), e3r = Vec3::Zero(), e3v = Vec3::Zero();
+  for (int j = 0; j < kStages; ++j) {
+    e5r += kE5[j] * kr[j];
+    e5v += kE5[j] * kv[j];
+    e3r += kE3[j] * kr[j];
+    e3v += kE3[j] * kv[j];
+  }
+  const double n5 = (e5r / kTransTol_m).squaredNorm() + (e5v / kTransTol_mps).squaredNorm();
+  const double n3 = (e3r / kTransTol_m).squaredNorm() + (e3v / kTransTol_mps).squaredNorm();
+  if (n5 == 0.0 && n3 == 0.0) return 0.0;
+  return std::abs(h) * n5 / std::sqrt(n5 + 0.01 * n3);
 }
 
-int free_clock_propagate(const FreeNode& from, double t1, const InertialParams& ip,
-                         const GravityField& g, const ExternalLoads& loads,
-                         double max_rotation_rad, FreeInterval& out) {
-  const double h = t1 - from.t_s;
-  const Vec3 f = loads.force_eci_n / ip.mass_kg;
-  out.n0 = from;
-  out.loads = loads;
-  out.acc0_eci_mps2 = accel(from.pos_eci_m, g, f);
-  out.rate_dot0_radps2 = rate_dot(from.rate_body_radps, ip, loads.torque_body_nm);
-  out.n1 = from;
-  out.n1.t_s = t1;
-  if (!(h > 0.0)) {
-    out.acc1_eci_mps2 = out.acc0_eci_mps2;
-    out.rate_dot1_radps2 = out.rate_dot0_radps2;
-    return 0;
+double trans_step(double t0, const Vec3& r0, const Vec3& v0, const Vec3& a0, double h_try,
+                  double t_stop, const GravityField& g, const TransLoads& l, TransInterval& out,
+                  int* evals) {
+  constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 10.0;
+  bool rejected = false;
+  double h = h_try;
+  Vec3 r1, v1;
+  for (;;) {
+    const bool cut = t0 + h >= t_stop;
+    if (cut) h = t_stop - t0;
+    double err = trans_try(t0, r0, v0, a0, h, g, l, r1, v1);
+    if (evals != nullptr) *evals += dop853::kStages;
+    // (a state that is not finite is taken as it is: the run's state checks stop there; so
+    // is a step shortened to nothing)
+    if (err <= 1.0 || !std::isfinite(err) || h <= 1e-9 * std::max(1.0, std::abs(t0))) {
+      if (!(err <= 1.0)) err = 1.0;
+      double f = err == 0.0 ? kMaxFactor : std::min(kMaxFactor, kSafety * std::pow(err, -0.125));
+      if (rejected) f = std::min(1.0, f);
+      out.t0_s = t0;
+      out.t1_s = cut ? t_stop : t0 + h;
+      out.r0 = r0;
+      out.v0 = v0;
+      out.a0 = a0;
+      out.r1 = r1;
+      out.v1 = v1;
+      out.a1 = accel(out.t1_s, r1, v1, g, l);
+      if (evals != nullptr) *evals += 1;
+      // a step cut short by t_stop does not shorten the next
+      return cut ? std::max(h * f, std::min(h_try, h * kMaxFactor)) : h * f;
+    }
+    rejected = true;
+    h *= std::max(kMinFactor, kSafety * std::pow(err, -0.125));
   }
-  // translation: one classical RK4 step
-  const Vec3 r = from.pos_eci_m, v = from.vel_eci_mps;
-  const Vec3 k1r = v, k1v = out.acc0_eci_mps2;
-  const Vec3 k2r = v + 0.5 * h * k1v, k2v = accel(r + 0.5 * h * k1r, g, f);
-  const Vec3 k3r = v + 0.5 * h * k2v, k3v = accel(r + 0.5 * h * k2r, g, f);
-  const Vec3 k4r = v + h * k3v, k4v = accel(r + h * k3r, g, f);
-  out.n1.pos_eci_m = r + h / 6.0 * (k1r + 2.0 * k2r + 2.0 * k3r + k4r);
-  out.n1.vel_eci_mps = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-  out.acc1_eci_mps2 = accel(out.n1.pos_eci_m, g, f);
-  // rotation: RK4 substeps of at most max_rotation_rad
-  const Vec3& tq = loads.torque_body_nm;
-  const double turn = from.rate_body_radps.norm() * h;
-  const int n = std::max(1, static_cast<int>(std::ceil(turn / max_rotation_rad)));
-  const double hs = h / n;
-  Vec4 q = as_vec4(from.quat_body_to_eci);
-  Vec3 w = from.rate_body_radps;
-  for (int i = 0; i < n; ++i) {
-    const Vec4 q1 = quat_rate(q, w);
-    const Vec3 w1 = rate_dot(w, ip, tq);
-    const Vec4 qa = q + 0.5 * hs * q1;
-    const Vec3 wa = w + 0.5 * hs * w1;
-    const Vec4 q2 = quat_rate(qa, wa);
-    const Vec3 w2 = rate_dot(wa, ip, tq);
-    const Vec4 qb = q + 0.5 * hs * q2;
-    const Vec3 wb = w + 0.5 * hs * w2;
-    const Vec4 q3 = quat_rate(qb, wb);
-    const Vec3 w3 = rate_dot(wb, ip, tq);
-    const Vec4 qc = q + hs * q3;
-    const Vec3 wc = w + hs * w3;
-    const Vec4 q4 = quat_rate(qc, wc);
-    const Vec3 w4 = rate_dot(wc, ip, tq);
-    q += hs / 6.0 * (q1 + 2.0 * q2 + 2.0 * q3 + q4);
-    w += hs / 6.0 * (w1 + 2.0 * w2 + 2.0 * w3 + w4);
-    q.normalize();
-  }
-  out.n1.quat_body_to_eci = Quat(q[0], q[1], q[2], q[3]);
-  out.n1.rate_body_radps = w;
-  out.rate_dot1_radps2 = rate_dot(w, ip, tq);
-  return n;
 }
 
-FreeNode free_interval_state(const FreeInterval& iv, double t) {
-  if (t <= iv.n0.t_s) return iv.n0;
-  if (t >= iv.n1.t_s) return iv.n1;
-  const double h = iv.n1.t_s - iv.n0.t_s;
-  const double s = (t - iv.n0.t_s) / h;
-  FreeNode out;
-  out.t_s = t;
-  out.pos_eci_m = quintic_hermite(iv.n0.pos_eci_m, iv.n0.vel_eci_mps, iv.acc0_eci_mps2,
-                                  iv.n1.pos_eci_m, iv.n1.vel_eci_mps, iv.acc1_eci_mps2, h, s);
-  out.vel_eci_mps =
-      quintic_hermite_rate(iv.n0.pos_eci_m, iv.n0.vel_eci_mps, iv.acc0_eci_mps2,
-                           iv.n1.pos_eci_m, iv.n1.vel_eci_mps, iv.acc1_eci_mps2, h, s);
-  const Vec4 q0 = as_vec4(iv.n0.quat_body_to_eci);
-  Vec4 q1 = as_vec4(iv.n1.quat_body_to_eci);
-  // (the same rotation: q and -q; the nodes come from one continuous integration)
-  if (q0.dot(q1) < 0.0) q1 = -q1;
-  Vec4 q = cubic_hermite(q0, quat_rate(q0, iv.n0.rate_body_radps), q1,
-                         quat_rate(q1, iv.n1.rate_body_radps), h, s);
-  q.normalize();
-  out.quat_body_to_eci = Quat(q[0], q[1], q[2], q[3]);
-  out.rate_body_radps = cubic_hermite(iv.n0.rate_body_radps, iv.rate_dot0_radps2,
-                                      iv.n1.rate_body_radps, iv.rate_dot1_radps2, h, s);
-  return out;
+void trans_fixed_step(double t0, const Vec3& r0, const Vec3& v0, const Vec3& a0, double t1,
+                      const GravityField& g, const TransLoads& l, TransInterval& out) {
+  out.t0_s = t0;
+  out.t1_s = t1;
+  out.r0 = r0;
+  out.v0 = v0;
+  out.a0 = a0;
+  trans_try(t0, r0, v0, a0, t1 - t0, g, l, out.r1, out.v1);
+  out.a1 = accel(t1, out.r1, out.v1, g, l);
+}
+
+void trans_state(const TransInterval& iv, double t, Vec3& r, Vec3& v) {
+  if (t <= iv.t0_s) {
+    r = iv.r0;
+    v = iv.v0;
+    return;
+  }
+  if (t >= iv.t1_s) {
+    r = iv.r1;
+    v = iv.v1;
+    return;
+  }
+  const double h = iv.t1_s - iv.t0_s;
+  const double s = (t - iv.t0_s) / h;
+  r = quintic_hermite(iv.r0, iv.v0, iv.a0, iv.r1, iv.v1, iv.a1, h, s);
+  v = quintic_hermite_rate(iv.r0, iv.v0, iv.a0, iv.r1, iv.v1, iv.a1, h, s);
+}
+
+void free_clock_start(FreeClock& c, const FreeNode& n, const GravityField& g) {
+  c = FreeClock{};
+  c.on = true;
+  c.tr.t0_s = c.tr.t1_s = n.t_s;
+  c.tr.r0 = c.tr.r1 = n.pos_eci_m;
+  c.tr.v0 = c.tr.v1 = n.vel_eci_mps;
+  c.tr.a0 = c.tr.a1 = gravity_accel(n.pos_eci_m, g);
+  c.rot.t0_s = c.rot.t1_s = n.t_s;
+  c.rot.order = 0;
+  const Quat& q = n.quat_body_to_eci;
+  c.rot.q[0] = Vec4(q.w(), q.x(), q.y(), q.z());
+  c.rot.w[0] = n.rate_body_radps;
 }
 
 bool free_clock_covers(const FreeClock& c, double t) {
   if (!c.on) return false;
-  const double lo = c.have_prev ? c.prev.n0.t_s : c.cur.n0.t_s;
-  return t >= lo && t <= c.cur.n1.t_s;
+  const double lo_tr = c.have_tr_prev ? c.tr_prev.t0_s : c.tr.t0_s;
+  const double lo_rot = c.have_rot_prev ? c.rot_prev.t0_s : c.rot.t0_s;
+  return t >= std::max(lo_tr, lo_rot) && t <= std::min(c.tr.t1_s, c.rot.t1_s);
 }
 
 FreeNode free_clock_state(const FreeClock& c, double t) {
-  if (c.have_prev && t < c.cur.n0.t_s) return free_interval_state(c.prev, t);
-  return free_interval_state(c.cur, t);
+  FreeNode out;
+  out.t_s = t;
+  trans_state(c.have_tr_prev && t < c.tr.t0_s ? c.tr_prev : c.tr, t, out.pos_eci_m,
+              out.vel_eci_mps);
+  Vec4 q;
+  rot_state(c.have_rot_prev && t < c.rot.t0_s ? c.rot_prev : c.rot, t, q, out.rate_body_radps);
+  out.quat_body_to_eci = Quat(q[0], q[1], q[2], q[3]);
+  return out;
 }
 
 }  // namespace mast

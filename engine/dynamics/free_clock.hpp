@@ -1,21 +1,19 @@
 #pragma once
 // A free body on its own clock (issue 16): a free rigid body is propagated in absolute ECI
-// (Cowell) from node to node of its own time grid, independently of how the run around it is
-// cut into steps (separation windows of 1 ms, AOCS ticks, outputs, a host's calls), and
-// answers "where is it at time t" between its nodes by dense output:
-//  - translation: classical RK4 over the node step (at most kMaxNodeStep_s, on which the RK4
-//    error of a LEO orbit is ~1e-10 m per step) under the gravity field and the force held
-//    over the step; between nodes, quintic Hermite on position, velocity and acceleration at
-//    both ends (error at most |x^(6)| h^6 / 46080: ~3e-16 m at 1 s in LEO), velocity its derivative;
-//  - rotation: Euler's equations in RK4 substeps of at most max_rotation_rad each (as the
-//    run's other free flight); between nodes, cubic Hermite on the quaternion (then
-//    normalised) and on the body rate, from their derivatives at both ends; the node step is
-//    shortened so that the body turns at most kMaxNodeTurn_rad per node step (interpolation
-//    error ~(w h)^4 / 6144 rad: ~2e-8 rad).
-// The node grid is the multiples of the node step h = coarse_dt_s / k (k chosen from the two
-// bounds above), so that the nodes of every free body fall on the run's coast grid.
+// (Cowell) independently of how the run around it is cut into steps (separation windows of
+// 1 ms, AOCS ticks, outputs, a host's calls), in steps chosen from accuracy, and answers
+// "where is it at time t" between its nodes by dense output. Translation and rotation are
+// independent (a free body's loads are gravity and drag at its CoG, and a host's), so each has
+// its own steps:
+//  - translation: the Dormand-Prince 8(5,3) pair (dop853_table.hpp) with error control, under
+//    the gravity field, the drag with the density extrapolated linearly over the step from
+//    the samples at the last two step starts, and a held host force; steps of at most
+//    kTransMaxStep_s (kDensitySample_s with drag); between nodes, quintic Hermite on
+//    position, velocity and acceleration at both ends (error at most |x^(6)| h^6 / 46080:
+//    ~1e-8 m at 20 s in LEO), velocity its derivative;
+//  - rotation: Taylor series (free_rotation.hpp), the series itself being the dense output.
 
-#include "dynamics/free_flight.hpp"
+#include "dynamics/free_rotation.hpp"
 #include "environment/gravity.hpp"
 
 namespace mast {
@@ -29,40 +27,72 @@ struct FreeNode {
   Vec3 rate_body_radps = Vec3::Zero();
 };
 
-/// One node step: its two ends and the derivatives there under the loads held over it.
-struct FreeInterval {
-  FreeNode n0, n1;
-  Vec3 acc0_eci_mps2 = Vec3::Zero(), acc1_eci_mps2 = Vec3::Zero();
-  Vec3 rate_dot0_radps2 = Vec3::Zero(), rate_dot1_radps2 = Vec3::Zero();
-  /// The loads held over the step (force ECI at the CoG, torque body axes).
-  ExternalLoads loads;
+/// One translation step: its two ends with the accelerations there.
+struct TransInterval {
+  double t0_s = 0.0, t1_s = 0.0;
+  Vec3 r0 = Vec3::Zero(), v0 = Vec3::Zero(), a0 = Vec3::Zero();
+  Vec3 r1 = Vec3::Zero(), v1 = Vec3::Zero(), a1 = Vec3::Zero();
 };
 
-/// The clock of a free body: the node step in progress (cur: cur.n0.t_s <= t <= cur.n1.t_s
-/// for the run's time t) and the one before (prev), for dense output over both.
+/// The specific loads over a translation step: a held force and the drag
+/// a = -k rho(t) |v_rel| v_rel, v_rel = v - (0, 0, earth_rate) x r,
+/// rho(t) = max(0, rho0 + slope (t - t_rho)).
+struct TransLoads {
+  Vec3 force_per_kg = Vec3::Zero();
+  double drag_k_m2pkg = 0.0;  // 1/2 c_D S / m (0: no drag)
+  double rho0_kgpm3 = 0.0, t_rho_s = 0.0, rho_slope_kgpm3ps = 0.0;
+  double earth_rate_radps = 0.0;
+};
+
+/// Translation tolerances per step (the DOP853 error estimate, scaled): position, m, and
+/// velocity, m/s; the longest step without drag, s.
+constexpr double kTransTol_m = 1e-8;
+constexpr double kTransTol_mps = 1e-11;
+constexpr double kTransMaxStep_s = 20.0;
+
+/// The specific force of `loads` at (t, r, v) but gravity, m/s^2.
+Vec3 trans_load_accel(const TransLoads& loads, double t_s, const Vec3& r, const Vec3& v);
+
+/// One accepted translation step from (t0, r0, v0) with a0 the acceleration there, trying
+/// h_try first (shortened on a rejected try) and ending at t_stop_s at the latest (exactly
+/// there when the step is cut by it). Returns the step proposed next; *evals counts the
+/// acceleration evaluations.
+double trans_step(double t0_s, const Vec3& r0, const Vec3& v0, const Vec3& a0, double h_try_s,
+                  double t_stop_s, const GravityField& g, const TransLoads& loads,
+                  TransInterval& out, int* evals);
+
+/// One DOP853 try over h from (t0, r0, v0) with a0 the acceleration there: the 8th-order
+/// end state; returns the scaled error estimate (the step is accepted when it is <= 1).
+double trans_try(double t0_s, const Vec3& r0, const Vec3& v0, const Vec3& a0, double h_s,
+                 const GravityField& g, const TransLoads& loads, Vec3& r1, Vec3& v1);
+
+/// One step from t0_s to t1_s without error control (a host's load held over its step).
+void trans_fixed_step(double t0_s, const Vec3& r0, const Vec3& v0, const Vec3& a0, double t1_s,
+                      const GravityField& g, const TransLoads& loads, TransInterval& out);
+
+/// Dense output: position and velocity at t_s in [t0_s, t1_s] (the ends exactly at the ends).
+void trans_state(const TransInterval& iv, double t_s, Vec3& r, Vec3& v);
+
+/// The clock of a free body: the translation and rotation steps in progress (cur: cur.t0_s <=
+/// t <= cur.t1_s for the run's time t) and the ones before (prev), for dense output over both;
+/// the step proposed next; the density samples at the last two translation step starts; the
+/// drag at the current translation step's start (for the outputs).
 struct FreeClock {
   bool on = false;
-  bool have_prev = false;
-  FreeInterval cur, prev;
+  TransInterval tr, tr_prev;
+  bool have_tr_prev = false;
+  RotInterval rot, rot_prev;
+  bool have_rot_prev = false;
+  double h_next_s = 1.0;
+  int rho_n = 0;
+  double rho_t_s[2] = {0.0, 0.0}, rho_kgpm3[2] = {0.0, 0.0};
+  Vec3 drag_eci_n = Vec3::Zero();
 };
 
-/// The longest node step, s, and the largest turn of a body over one node step, rad.
-constexpr double kMaxNodeStep_s = 1.0;
-constexpr double kMaxNodeTurn_rad = 0.1;
+/// Starts a clock at node n (degenerate steps there: covered only at n.t_s).
+void free_clock_start(FreeClock& c, const FreeNode& n, const GravityField& g);
 
-/// The node step of a body turning at rate_radps on a grid of coarse_dt_s, s.
-double free_node_step_s(double coarse_dt_s, double rate_radps);
-
-/// Propagates one node step from `from` (its state at from.t_s) to t1_s under loads held over
-/// the step: the interval with its end derivatives. Returns the rotation substeps taken.
-int free_clock_propagate(const FreeNode& from, double t1_s, const InertialParams& ip,
-                         const GravityField& g, const ExternalLoads& loads,
-                         double max_rotation_rad, FreeInterval& out);
-
-/// Dense output of an interval at t_s in [n0.t_s, n1.t_s] (the ends exactly at the ends).
-FreeNode free_interval_state(const FreeInterval& iv, double t_s);
-
-/// Whether the clock can give the state at t_s (within prev or cur).
+/// Whether the clock can give the state at t_s (within prev or cur of both).
 bool free_clock_covers(const FreeClock& c, double t_s);
 /// The state at t_s (free_clock_covers must hold).
 FreeNode free_clock_state(const FreeClock& c, double t_s);

@@ -67,7 +67,7 @@ void drag_loads(const SimModel& m, SimData& d, double t_s) {
     }
     // a free body on its own clock: the drag of its node step (free_flight)
     if (g.clock.on) {
-      g.drag_eci_n = g.clock.cur.loads.force_eci_n;
+      g.drag_eci_n = g.clock.drag_eci_n;
       continue;
     }
     const RigidState& gs = brute && lead == 0 ? d.stack.state : g.state;

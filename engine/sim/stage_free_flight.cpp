@@ -5,20 +5,17 @@
 // outputs, a host's calls), so a crowd of free bodies costs one node step each per node, and
 // the state at the step's end comes from the dense output.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "environment/atmosphere.hpp"
 
 #include "sim/stages.hpp"
 
 namespace mast {
 
 namespace {
-
-// the node after t on the grid of step h (never a sliver: a node within 1e-9 h is skipped)
-double next_node_time(double t, double h) {
-  double k = std::floor(t / h) + 1.0;
-  if (k * h - t < 1e-9 * h) k += 1.0;
-  return k * h;
-}
 
 RigidState relative_state(const FreeNode& n, const Vec3& ref_pos, const Vec3& ref_vel) {
   RigidState s;
@@ -29,61 +26,124 @@ RigidState relative_state(const FreeNode& n, const Vec3& ref_pos, const Vec3& re
   return s;
 }
 
-ExternalLoads node_loads(const SimModel& m, Group& g, const FreeNode& n) {
-  ExternalLoads l;
-  if (m.scenario.sim.drag)
-    l.force_eci_n = drag_force_eci_n(m, m.scenario.payloads[g.members.front() - 1].drag,
-                                     g.density, n.pos_eci_m, n.vel_eci_mps, n.t_s);
+// the loads of the translation step from (t, r, v): the host's force per kg and the drag with
+// a new density sample there, extrapolated linearly over the step from the sample before
+TransLoads trans_loads(const SimModel& m, Group& g, double t, const Vec3& r, const Vec3& v,
+                       const Vec3& host_force_eci_n) {
+  FreeClock& c = g.clock;
+  TransLoads l;
+  l.force_per_kg = host_force_eci_n / g.inertial.mass_kg;
+  c.drag_eci_n.setZero();
+  const Scenario& sc = m.scenario;
+  if (!sc.sim.drag) return l;
+  const double rho = density_kgpm3(sc.sim.atmosphere, r, t);
+  if (c.rho_n == 0 || t > c.rho_t_s[1]) {
+    c.rho_t_s[0] = c.rho_t_s[1];
+    c.rho_kgpm3[0] = c.rho_kgpm3[1];
+    c.rho_n = std::min(c.rho_n + 1, 2);
+  }
+  c.rho_t_s[1] = t;
+  c.rho_kgpm3[1] = rho;
+  const DragProperties& dp = sc.payloads[static_cast<size_t>(g.members.front() - 1)].drag;
+  l.drag_k_m2pkg = 0.5 * dp.cd * dp.area_m2 / g.inertial.mass_kg;
+  l.rho0_kgpm3 = rho;
+  l.t_rho_s = t;
+  if (c.rho_n == 2)
+    l.rho_slope_kgpm3ps = (rho - c.rho_kgpm3[0]) / (t - c.rho_t_s[0]);
+  l.earth_rate_radps = sc.sim.gravity.earth.rotation_rate_radps;
+  c.drag_eci_n = g.inertial.mass_kg * (trans_load_accel(l, t, r, v) - l.force_per_kg);
   return l;
 }
 
-// one node step of the clock from its latest node to t_next under loads
-void clock_step(const SimModel& m, SimData& d, Group& g, double t_next,
-                const ExternalLoads& loads) {
+// translation steps of the clock until its current step covers t1 (ending there at the latest
+// when t_stop_s is t1: a host's load)
+void translation_steps(const SimModel& m, SimData& d, Group& g, double t1, double t_stop,
+                       const Vec3& host_force_eci_n) {
   FreeClock& c = g.clock;
-  const FreeNode from = c.cur.n1;
-  FreeInterval next;
-  d.substeps += free_clock_propagate(from, t_next, g.inertial, m.scenario.sim.gravity, loads,
-                                     m.scenario.sim.step.max_rotation_per_substep_rad, next);
-  c.prev = c.cur;
-  c.have_prev = c.cur.n1.t_s > c.cur.n0.t_s;
-  c.cur = next;
+  const GravityField& grav = m.scenario.sim.gravity;
+  const bool drag = m.scenario.sim.drag;
+  const bool held = !host_force_eci_n.isZero(0.0);
+  const double cap = drag ? std::min(kTransMaxStep_s, kDensitySample_s) : kTransMaxStep_s;
+  while (c.tr.t1_s < t1) {
+    const TransInterval& e = c.tr;
+    const TransLoads l = trans_loads(m, g, e.t1_s, e.r1, e.v1, host_force_eci_n);
+    // (the loads changed: the acceleration at the start under the step's own)
+    const Vec3 a0 = drag || held || c.tr.t1_s == c.tr.t0_s
+                        ? Vec3(gravity_accel(e.r1, grav) + trans_load_accel(l, e.t1_s, e.r1, e.v1))
+                        : e.a1;
+    TransInterval next;
+    if (held) {
+      // a host's load: equal steps of at most cap to t1, without error control (a held force
+      // is integrated exactly; an absurd one must not shorten the steps to nothing)
+      const double n = std::max(1.0, std::ceil((t_stop - e.t1_s) / cap - 1e-9));
+      const double t_next = n == 1.0 ? t_stop : e.t1_s + (t_stop - e.t1_s) / n;
+      trans_fixed_step(e.t1_s, e.r1, e.v1, a0, t_next, grav, l, next);
+    } else {
+      c.h_next_s = trans_step(e.t1_s, e.r1, e.v1, a0, std::min(c.h_next_s, cap),
+                              std::min(t_stop, e.t1_s + cap), grav, l, next, nullptr);
+    }
+    d.substeps += 1;
+    c.tr_prev = c.tr;
+    c.have_tr_prev = c.tr.t1_s > c.tr.t0_s;
+    c.tr = next;
+  }
+}
+
+// rotation steps of the clock until its current step covers t1 under a body-axes torque
+// (ending there at the latest when t_stop_s is t1: a host's load)
+void rotation_steps(SimData& d, Group& g, double t1, double t_stop, const Vec3& torque_body) {
+  FreeClock& c = g.clock;
+  const double t_from = c.rot.t1_s;
+  while (c.rot.t1_s < t1) {
+    Vec4 q;
+    Vec3 w;
+    rot_state(c.rot, c.rot.t1_s, q, w);
+    RotInterval next;
+    rot_series(c.rot.t1_s, q, w, g.inertial, torque_body,
+               std::min(kRotMaxStep_s, t_stop - c.rot.t1_s), next);
+    // (a host's torque: at most 1000 steps over its step, however absurd the torque)
+    if (std::isfinite(t_stop))
+      next.t1_s = std::max(next.t1_s, next.t0_s + (t_stop - t_from) / 1000.0);
+    if (next.t1_s > t_stop) next.t1_s = t_stop;
+    if (next.order < kRotOrder && std::isfinite(t_stop)) next.order = kRotOrder;
+    d.substeps += 1;
+    c.rot_prev = c.rot;
+    c.have_rot_prev = c.rot.t1_s > c.rot.t0_s;
+    c.rot = next;
+  }
 }
 
 void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double t1) {
   Group& g = d.groups[static_cast<size_t>(gi)];
   FreeClock& c = g.clock;
   if (!c.on) {
-    // the clock starts where the body is at the step's start: a degenerate interval there
+    // the clock starts where the body is at the step's start
     FreeNode n;
     n.t_s = t0;
     n.pos_eci_m = d.ref.position_at(t0) + g.state.pos_m;
     n.vel_eci_mps = d.ref.velocity_at(t0) + g.state.vel_mps;
     n.quat_body_to_eci = g.state.quat_body_to_eci;
     n.rate_body_radps = g.state.rate_body_radps;
-    c = FreeClock{};
-    c.on = true;
-    free_clock_propagate(n, t0, g.inertial, m.scenario.sim.gravity, node_loads(m, g, n),
-                         m.scenario.sim.step.max_rotation_per_substep_rad, c.cur);
+    free_clock_start(c, n, m.scenario.sim.gravity);
   }
   const ExternalLoads& host = d.host_group_loads[static_cast<size_t>(gi)];
   if (!host.force_eci_n.isZero(0.0) || !host.torque_body_nm.isZero(0.0)) {
-    // a host's load over this step: the clock restarts at t0 with one node step over the step
-    FreeNode n = free_clock_state(c, t0);
-    c.cur.n1 = n;
-    c.cur.n0 = n;
-    ExternalLoads l = node_loads(m, g, n);
-    l.force_eci_n += host.force_eci_n;
-    l.torque_body_nm += n.quat_body_to_eci.conjugate() * host.torque_body_nm;
-    clock_step(m, d, g, t1, l);
-    c.have_prev = false;
+    // a host's load over this step: the clock restarts at t0 with steps ending at t1
+    const FreeNode n = free_clock_state(c, t0);
+    const double h_next = c.h_next_s;
+    const int rho_n = c.rho_n;
+    const double rt[2] = {c.rho_t_s[0], c.rho_t_s[1]}, rr[2] = {c.rho_kgpm3[0], c.rho_kgpm3[1]};
+    free_clock_start(c, n, m.scenario.sim.gravity);
+    c.h_next_s = h_next;
+    c.rho_n = rho_n;
+    c.rho_t_s[0] = rt[0], c.rho_t_s[1] = rt[1], c.rho_kgpm3[0] = rr[0], c.rho_kgpm3[1] = rr[1];
+    translation_steps(m, d, g, t1, t1, host.force_eci_n);
+    rotation_steps(d, g, t1, t1, n.quat_body_to_eci.conjugate() * host.torque_body_nm);
+    c.have_tr_prev = c.have_rot_prev = false;
   }
-  const double coarse = m.scenario.sim.step.coast_dt_s;
-  while (c.cur.n1.t_s < t1) {
-    const FreeNode& n = c.cur.n1;
-    const double h = free_node_step_s(coarse, n.rate_body_radps.norm());
-    clock_step(m, d, g, next_node_time(n.t_s, h), node_loads(m, g, n));
-  }
+  const double far = std::numeric_limits<double>::infinity();
+  translation_steps(m, d, g, t1, far, Vec3::Zero());
+  rotation_steps(d, g, t1, far, Vec3::Zero());
   const CartesianState ref = d.ref.state();
   g.state = relative_state(free_clock_state(c, t1), ref.pos_m, ref.vel_mps);
 }
