@@ -32,7 +32,7 @@ State derivative(const State& s, double t, const InertialParams& ip, const Refer
   d.v = relative_gravity(ref.position_at(t), s.x, ref.gravity()) +
         loads.force_eci_n / ip.mass_kg;
   d.q = quat_rate(s.q, s.w);
-  d.w = ip.inv_inertia_per_kgm2 * (loads.torque_body_nm - s.w.cross(ip.inertia_kgm2 * s.w));
+  d.w = euler_rate(ip, s.w, loads.torque_body_nm);
   return d;
 }
 

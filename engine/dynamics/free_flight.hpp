@@ -26,6 +26,11 @@ struct InertialParams {
   Mat3 inertia_kgm2 = Mat3::Identity();
   Mat3 inv_inertia_per_kgm2 = Mat3::Identity();
 };
+
+/// Euler's equations: the body rates' derivative I^-1 (T - w x I w), body axes, rad/s^2.
+inline Vec3 euler_rate(const InertialParams& ip, const Vec3& w, const Vec3& torque_body_nm) {
+  return ip.inv_inertia_per_kgm2 * (torque_body_nm - w.cross(ip.inertia_kgm2 * w));
+}
 InertialParams make_inertial_params(const MassProperties& mp);
 
 /// External loads held constant over one step.

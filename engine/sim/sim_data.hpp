@@ -255,7 +255,8 @@ struct StepRecord {
   std::vector<ExternalLoads> loads;
   /// Each body's group during the step.
   std::vector<int> body_group;
-  /// The host's loads on each body over the step: force at its CoG and torque about it, ECI.
+  /// The host's loads on each body over the step: force at its CoG and torque about it, ECI
+  /// (empty when the host gave none).
   std::vector<ExternalLoads> body_host_loads;
 };
 

@@ -96,10 +96,11 @@ void record_step_start(const SimModel& m, SimData& d, const OdeWorld& w, double 
   rec.loads[0].torque_body_nm = d.aocs.torque_body_nm;
   // host loads to their groups: force at the group's CoG and torque about it (ECI)
   d.host_group_loads.assign(d.groups.size(), ExternalLoads{});
-  rec.body_host_loads.assign(d.bodies.size(), ExternalLoads{});
+  rec.body_host_loads.clear();
   for (int b = 0; b < static_cast<int>(d.bodies.size()); ++b) {
     const ExternalLoads& h = d.host_loads[b];
     if (h.force_eci_n.isZero(0.0) && h.torque_body_nm.isZero(0.0)) continue;
+    if (rec.body_host_loads.empty()) rec.body_host_loads.assign(d.bodies.size(), ExternalLoads{});
     const int gi = d.bodies[b].group;
     const RigidState s = body_state_relative(d, b);
     rec.body_host_loads[b] = {h.force_eci_n, s.quat_body_to_eci * h.torque_body_nm};

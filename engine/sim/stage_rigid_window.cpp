@@ -12,6 +12,7 @@
 // would, whatever cuts the run's steps.
 
 #include <cmath>
+#include <vector>
 
 #include "dynamics/free_flight.hpp"
 #include "dynamics/hermite.hpp"
@@ -32,10 +33,6 @@ struct CompositeAt {
   Mat3 grad;
   double lagrange[3];
 };
-
-Vec3 euler_rate(const InertialParams& ip, const Vec3& w, const Vec3& torque_body) {
-  return ip.inv_inertia_per_kgm2 * (torque_body - w.cross(ip.inertia_kgm2 * w));
-}
 
 Vec4 quat_vec(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
 
@@ -126,7 +123,8 @@ void record_rigid_joint_loads(const SimModel& m, SimData& d, double t0, double t
     const double mp = slot.own_mass.mass_kg;
     const Vec3 arm_b =
         slot.own_mass.cog_body_m - m.scenario.payloads[b - 1].attachment->interface_payload_m;
-    const ExternalLoads& host = d.step_record.body_host_loads[static_cast<size_t>(b)];
+    const std::vector<ExternalLoads>& hosts = d.step_record.body_host_loads;
+    const ExternalLoads host = hosts.empty() ? ExternalLoads{} : hosts[static_cast<size_t>(b)];
     // the tidal term beyond -G rho at the three nodes
     Vec3 rest[3];
     for (int k = 0; k < 3; ++k) {

@@ -10,36 +10,12 @@
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
 
+#include "sim_fixture.hpp"
+
 using namespace mast;
 
-namespace {
-
-const char* kScenario = R"({
-  "schema_version": 1, "name": "spinning_window",
-  "simulation": {"t_end_s": 3, "output_dt_s": 1,
-                 "step": {"coast_dt_s": 1.0, "separation_dt_s": 0.001,
-                          "pre_separation_window_s": 2.0},
-                 "environment": {"gravity_model": "none"}},
-  "upper_stage": {"name": "upper_stage", "mass_kg": 900, "moi_kgm2": [400, 420, 300],
-                  "shapes": [{"type": "box", "size_m": [1.6, 1.6, 2.0]}],
-                  "initial": {"orbit": {"altitude_m": 600000, "eccentricity": 0,
-                                        "inclination_deg": 97.8, "raan_deg": 0,
-                                        "arg_latitude_deg": 0},
-                              "attitude": {"frame": "eci", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
-                              "rate_body_dps": [0, 0, 10]}},
-  "payloads": [
-    {"name": "side_sat", "mass_kg": 60, "cog_body_m": [0, 0, 0.3], "moi_kgm2": [3, 3, 2],
-     "shapes": [{"type": "box", "size_m": [0.5, 0.5, 0.6], "pos_m": [0, 0, 0.3]}],
-     "attachment": {"point_us_m": [0.8, 0, 0], "normal_us": [1, 0, 0],
-                    "quat_payload_to_us_wxyz": [0.7071067811865476, 0, 0.7071067811865476, 0]},
-     "separation": {"t_sep_s": 2.5, "t_act_s": 0.01, "actuators": [
-       {"model": "cosine", "pos_us_m": [0.8, 0, 0], "f_max_n": 100, "k_npm": 6000}]}}]
-})";
-
-}  // namespace
-
 TEST_CASE("a spinning composite's window in ODE: spin kept, joint force m w^2 d") {
-  const LoadResult r = load_scenario_text(kScenario);
+  const LoadResult r = load_scenario_text(test::side_payload_scenario(10.0));
   for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
   REQUIRE(r.ok());
   SimulationOptions o;
