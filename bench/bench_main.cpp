@@ -30,6 +30,7 @@
 //                            against every pair at every update; --only rideshare alone
 //   distance (distance_bench.cpp)  shape_distance's CPU per call on pairs apart, near
 //                            contact, touching and overlapping; --only distance alone
+//   density (density_bench.cpp)  NRLMSISE-00's CPU per density_kgpm3 call; --only density
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -55,6 +56,7 @@
 #include "mc/campaign.hpp"
 #include "scenario/load_scenario.hpp"
 #include "sim/simulation.hpp"
+#include "density_bench.hpp"
 #include "distance_bench.hpp"
 #include "rideshare_bench.hpp"
 #include "worst_case_bench.hpp"
@@ -485,7 +487,7 @@ double load_average() {
 
 int main(int argc, char** argv) {
   bool quick = false, baseline = true, worst_only = false, only_campaigns = false,
-       only_rideshare = false, only_distance = false;
+       only_rideshare = false, only_distance = false, only_density = false;
   int worst_runs = 500;
   std::vector<std::string> worst_metrics = {"max_tip_off_rate_dps", "min_clearance_m"};
   std::string out = MAST_SOURCE_DIR "/bench/results.json";
@@ -513,8 +515,11 @@ int main(int argc, char** argv) {
     } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "distance") {
       ++i;
       only_distance = true;
+    } else if (a == "--only" && i + 1 < argc && std::string(argv[i + 1]) == "density") {
+      ++i;
+      only_density = true;
     } else {
-      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--worst-metric M] [--out FILE] | --only campaigns|rideshare|distance [--quick] [--out FILE]\n");
+      std::fprintf(stderr, "usage: mast_bench [--quick] [--no-baseline] [--out FILE] | --worst-only [--worst-runs N] [--worst-metric M] [--out FILE] | --only campaigns|rideshare|distance|density [--quick] [--out FILE]\n");
       return 64;
     }
   }
@@ -534,6 +539,15 @@ int main(int argc, char** argv) {
     if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_distance.json";
     std::printf("shape_distance: CPU per call, one core\n");
     results["distance"] = mast::bench::distance_cases(quick ? 3 : 5);
+    results["host"]["load_average_1min_at_end"] = load_average();
+    std::ofstream(out) << results.dump(2) << "\n";
+    std::printf("\nresults in %s\n", out.c_str());
+    return 0;
+  }
+  if (only_density) {
+    if (out == MAST_SOURCE_DIR "/bench/results.json") out = "bench_density.json";
+    std::printf("density_kgpm3: CPU per call, one core\n");
+    results["density"] = mast::bench::density_cases(quick ? 3 : 5);
     results["host"]["load_average_1min_at_end"] = load_average();
     std::ofstream(out) << results.dump(2) << "\n";
     std::printf("\nresults in %s\n", out.c_str());

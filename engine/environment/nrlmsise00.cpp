@@ -59,6 +59,7 @@ Thermosphere thermosphere(const Harmonics& h, const Gravity& grav, double z) {
   ThermoProfile prof;
   prof.grav = grav;
   prof.z_lb_km = ptm[5];
+  prof.reuse = h.day_terms != nullptr;
   const double z_join = pdl[1][15];
   const double nodes[5] = {z_join, 110.0, 100.0, 90.0, kThermoBase_km};
   for (int k = 0; k < 5; ++k) prof.node_z_km[k] = nodes[k];
@@ -93,8 +94,11 @@ Thermosphere thermosphere(const Harmonics& h, const Gravity& grav, double z) {
 
   // n2: diffusive, and mixed below 160 km; the mixed gas's mass and turbopause height
   const double mixed_mass = kSpecies[2][4];
-  const double zhf = pdl[1][24] * (1.0 + pdl[0][24] * std::sin(kDegToRadModel * h.lat_deg) *
-                                             std::cos(kDayToRadModel * (h.day - kTemperature[13])));
+  const double annual = h.day_terms != nullptr
+                            ? h.day_terms->turbopause_annual
+                            : std::cos(kDayToRadModel * (h.day - kTemperature[13]));
+  const double zhf =
+      pdl[1][24] * (1.0 + pdl[0][24] * std::sin(kDegToRadModel * h.lat_deg) * annual);
   double t_z = 0.0;
   const double db28 = kSpecies[2][0] * std::exp(upper_expansion(kDensity[2], h)) * kDensity[2][0];
   double& n2 = out.n_cm3[kN2];
@@ -187,10 +191,10 @@ double mass_density_gpcm3(const double* n) {
                    n[kH] + 14.0 * n[kN]);
 }
 
-}  // namespace
-
-MsisOutput nrlmsise00(const MsisInput& in) {
-  const Harmonics h = make_harmonics(in);
+// the model at in, with the day's terms from day_terms (refreshed for in) or, if null,
+// recomputed
+MsisOutput evaluate(const MsisInput& in, DayTerms* day_terms) {
+  const Harmonics h = make_harmonics(in, day_terms);
   const Gravity grav = gravity_at(in.latitude_deg);
   const double alt = in.altitude_km;
   const Thermosphere th = thermosphere(h, grav, std::max(alt, kThermoBase_km));
@@ -262,6 +266,20 @@ MsisOutput nrlmsise00(const MsisInput& in) {
   out.exospheric_temperature_k = th.t_exo_k;
   out.temperature_k = t_k;
   return out;
+}
+
+}  // namespace
+
+MsisOutput nrlmsise00(const MsisInput& in) {
+  // one cache per thread: a campaign's workers never share it, and what it holds depends only
+  // on the day and the daily ap of the call (refreshed when they change)
+  thread_local DayTerms day_terms;
+  refresh_day_terms(day_terms, in);
+  return evaluate(in, &day_terms);
+}
+
+MsisOutput nrlmsise00_uncached(const MsisInput& in) {
+  return evaluate(in, nullptr);
 }
 
 }  // namespace mast

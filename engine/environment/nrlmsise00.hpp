@@ -58,7 +58,16 @@ struct MsisOutput {
 };
 
 /// Evaluates NRLMSISE-00 at in. Inputs outside their documented ranges are the caller's
-/// responsibility (the scenario loader checks the space-weather keys).
+/// responsibility (the scenario loader checks the space-weather keys). The terms that depend
+/// only on the day of the year and the daily Ap (the seasons of each parameter set, the daily
+/// Ap responses) are kept between calls in a cache of the calling thread (thread_local: each
+/// campaign worker has its own, nothing is shared), recomputed when the day or Ap changes; and
+/// the cosines of a call that are the same function of the same constant are computed once.
+/// The result is bit-identical to nrlmsise00_uncached's.
 MsisOutput nrlmsise00(const MsisInput& in);
+
+/// nrlmsise00 with every term recomputed at each call (no cache): the reference the cache is
+/// tested against. About 1.5 times nrlmsise00's cost.
+MsisOutput nrlmsise00_uncached(const MsisInput& in);
 
 }  // namespace mast

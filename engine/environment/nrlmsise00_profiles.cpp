@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "environment/nrlmsise00_parts.hpp"
 
@@ -116,6 +117,34 @@ double layer_profile(const LayerSpline& s, const Gravity& g, double z, double ma
   return std::pow(s.t_top / *t_k, 1.0 + alpha) * std::exp(-expo);
 }
 
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// the bates temperature at z_km (at or above the join) and its geopotential height above the
+// lower boundary; with prof.reuse, from the last few calls' when the inputs have the same bits
+ThermoProfile::Bates bates_at(const ThermoProfile& prof, double z_km, double t_inf, double t_lb) {
+  if (prof.reuse)
+    for (int k = 0; k < prof.bates_count; ++k) {
+      const ThermoProfile::Bates& b = prof.bates[k];
+      if (same_bits(b.z_km, z_km) && same_bits(b.t_inf, t_inf) && same_bits(b.t_lb, t_lb)) return b;
+    }
+  ThermoProfile::Bates b;
+  b.z_km = z_km;
+  b.t_inf = t_inf;
+  b.t_lb = t_lb;
+  b.zeta = geopotential(z_km, prof.z_lb_km, prof.grav.radius_km);
+  b.t_k = t_inf - (t_inf - t_lb) * std::exp(-prof.shape_s * b.zeta);
+  if (prof.reuse) {
+    // (round robin over the slots)
+    constexpr int kSlots = ThermoProfile::kBatesSlots;
+    prof.bates[prof.bates_next] = b;
+    prof.bates_next = (prof.bates_next + 1) % kSlots;
+    prof.bates_count = std::min(prof.bates_count + 1, kSlots);
+  }
+  return b;
+}
+
 }  // namespace
 
 Gravity gravity_at(double lat_deg) {
@@ -131,8 +160,8 @@ double thermo_density(const ThermoProfile& prof, double z_km, double d_lb, doubl
   const double re = prof.grav.radius_km;
   const double z_join = prof.node_z_km[0];
   // bates temperature at z, or at the join altitude below it
-  const double zeta = geopotential(std::max(z_km, z_join), prof.z_lb_km, re);
-  const double t_bates = t_inf - (t_inf - t_lb) * std::exp(-prof.shape_s * zeta);
+  const ThermoProfile::Bates b = bates_at(prof, std::max(z_km, z_join), t_inf, t_lb);
+  const double zeta = b.zeta, t_bates = b.t_k;
   *t_k = t_bates;
 
   // below the join: the spline, its top node and slope matched to the bates profile
@@ -153,7 +182,11 @@ double thermo_density(const ThermoProfile& prof, double z_km, double d_lb, doubl
   if (mass_amu == 0.0) return *t_k;
 
   // diffusive equilibrium along the bates profile, down to the join altitude
-  const double g_lb = prof.grav.g_surface / std::pow(1.0 + prof.z_lb_km / re, 2.0);
+  if (!prof.reuse || !prof.have_g_lb) {
+    prof.g_lb = prof.grav.g_surface / std::pow(1.0 + prof.z_lb_km / re, 2.0);
+    prof.have_g_lb = prof.reuse;
+  }
+  const double g_lb = prof.g_lb;
   const double gamma = mass_amu * g_lb / (prof.shape_s * kGasConstant * t_inf);
   double decay = std::exp(-prof.shape_s * gamma * zeta);
   if (decay > 50.0 || t_bates <= 0.0) decay = 50.0;
