@@ -17,7 +17,8 @@ void PairSchedule::reset(int bodies) {
   near_.clear();
   near_next_.clear();
   in_zone_.clear();
-  far_ = decltype(far_)();
+  far_.clear();
+  far_at_.assign(pairs, -1);
   t_next_.assign(pairs, std::numeric_limits<double>::infinity());
   t_marked_.assign(pairs, std::numeric_limits<double>::quiet_NaN());
   kicks_ = 0;
@@ -43,10 +44,10 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
     in_zone_.clear();
   }
   // the far pairs whose time has come (an entry is stale when the pair was rescheduled since)
-  while (!far_.empty() && far_.top().first <= t) {
-    const Entry e = far_.top();
-    far_.pop();
-    if (e.first == t_next_[static_cast<size_t>(e.second)]) add(e.second);
+  while (!far_.empty() && t_next_[static_cast<size_t>(far_.front())] <= t) {
+    const int p = far_.front();
+    far_remove(p);
+    add(p);
   }
   // kicked bodies: every pair of theirs, and their references taken again
   for (int i = 0; i < n_; ++i) {
@@ -78,10 +79,19 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
 void PairSchedule::schedule(int pair, double t, double t_next, bool in_zone) {
   t_next_[static_cast<size_t>(pair)] = t_next;
   if (t_next <= t) {
+    far_remove(pair);
     near_.push_back(pair);
     return;
   }
-  far_.push({t_next, pair});
+  const int at = far_at_[static_cast<size_t>(pair)];
+  if (at < 0) {
+    far_.push_back(pair);
+    far_at_[static_cast<size_t>(pair)] = static_cast<int>(far_.size() - 1);
+    far_up(far_.size() - 1);
+  } else {
+    far_up(static_cast<size_t>(at));
+    far_down(static_cast<size_t>(far_at_[static_cast<size_t>(pair)]));
+  }
   if (!in_zone) return;
   in_zone_.push_back(pair);
   // a long run without outputs: drop the entries no longer skipped, and repeats
@@ -92,6 +102,54 @@ void PairSchedule::schedule(int pair, double t, double t_next, bool in_zone) {
                                   [&](int p) { return !(t_next_[static_cast<size_t>(p)] > t); }),
                    in_zone_.end());
   }
+}
+
+bool PairSchedule::far_less(int x, int y) const {
+  const double tx = t_next_[static_cast<size_t>(x)], ty = t_next_[static_cast<size_t>(y)];
+  return tx < ty || (tx == ty && x < y);
+}
+
+void PairSchedule::far_place(size_t i, int pair) {
+  far_[i] = pair;
+  far_at_[static_cast<size_t>(pair)] = static_cast<int>(i);
+}
+
+void PairSchedule::far_up(size_t i) {
+  const int p = far_[i];
+  while (i > 0) {
+    const size_t up = (i - 1) / 2;
+    if (!far_less(p, far_[up])) break;
+    far_place(i, far_[up]);
+    i = up;
+  }
+  far_place(i, p);
+}
+
+void PairSchedule::far_down(size_t i) {
+  const int p = far_[i];
+  const size_t n = far_.size();
+  while (true) {
+    size_t c = 2 * i + 1;
+    if (c >= n) break;
+    if (c + 1 < n && far_less(far_[c + 1], far_[c])) ++c;
+    if (!far_less(far_[c], p)) break;
+    far_place(i, far_[c]);
+    i = c;
+  }
+  far_place(i, p);
+}
+
+void PairSchedule::far_remove(int pair) {
+  const int at = far_at_[static_cast<size_t>(pair)];
+  if (at < 0) return;
+  far_at_[static_cast<size_t>(pair)] = -1;
+  const int last = far_.back();
+  far_.pop_back();
+  if (last == pair) return;
+  const size_t i = static_cast<size_t>(at);
+  far_place(i, last);
+  far_up(i);
+  far_down(static_cast<size_t>(far_at_[static_cast<size_t>(last)]));
 }
 
 }  // namespace mast

@@ -35,8 +35,6 @@
 // plus O(k log P) for the k pairs due.
 
 #include <cstdint>
-#include <queue>
-#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -87,10 +85,17 @@ class PairSchedule {
   bool started_ = false;
   // pairs checked at every update
   std::vector<int> near_, near_next_;
-  // far pairs by due time; an entry is current when its time is the pair's t_next_
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> far_;
+  // the far pairs, a binary min-heap on (t_next_, pair) with each pair's place in it (-1: not
+  // in it), so that a pair rescheduled before it is due moves in place: the heap holds at most
+  // one entry per pair (no stale entries to sift past)
+  std::vector<int> far_;
+  std::vector<int> far_at_;
   std::vector<double> t_next_;
+  bool far_less(int x, int y) const;
+  void far_place(size_t i, int pair);
+  void far_up(size_t i);
+  void far_down(size_t i);
+  void far_remove(int pair);
   std::vector<double> t_marked_;
   long long kicks_ = 0;
 };

@@ -82,3 +82,52 @@ TEST_CASE("a body that becomes free brings its pairs; the slack grows with the d
   s.collect_due(1.0, pos, vel, free, false, due);
   CHECK(due == std::vector<int>{1, 2});  // (0,2) and (1,2)
 }
+
+TEST_CASE("the far pairs' heap: rescheduled in place, due exactly when their latest time has come") {
+  // random reschedules (earlier, later, near, far again) against a plain list of each pair's
+  // latest due time: every update brings exactly the pairs whose latest far time has come
+  // (and the near ones), however often a pair was moved before
+  const int n = 12, pairs = n * (n - 1) / 2;
+  PairSchedule s;
+  s.reset(n);
+  std::vector<Vec3> pos(n, Vec3::Zero()), vel(n, Vec3::Zero());
+  std::vector<char> free(n, 1);
+  std::vector<int> due;
+  s.collect_due(0.0, pos, vel, free, false, due);
+  REQUIRE(static_cast<int>(due.size()) == pairs);
+  // model: each pair's due time (+inf: not scheduled; t: near, due at the next update)
+  std::vector<double> next(static_cast<size_t>(pairs), 0.0);
+  std::vector<bool> near(static_cast<size_t>(pairs), false);
+  unsigned seed = 12345u;
+  auto rnd = [&seed]() {
+    seed = seed * 1103515245u + 12345u;
+    return static_cast<double>((seed >> 8) & 0xffff) / 65536.0;
+  };
+  for (int p = 0; p < pairs; ++p) {
+    next[static_cast<size_t>(p)] = 1.0 + 20.0 * rnd();
+    s.schedule(p, 0.0, next[static_cast<size_t>(p)], false);
+  }
+  long long compared = 0;
+  for (int u = 1; u <= 400; ++u) {
+    const double t = 0.25 * u;
+    s.collect_due(t, pos, vel, free, false, due);
+    std::vector<int> expect;
+    for (int p = 0; p < pairs; ++p)
+      if (near[static_cast<size_t>(p)] || next[static_cast<size_t>(p)] <= t) expect.push_back(p);
+    REQUIRE(due == expect);
+    compared += static_cast<long long>(expect.size());
+    // the due pairs are checked and rescheduled; a few others are moved before their time
+    std::vector<int> moved = due;
+    for (int k = 0; k < 6; ++k) moved.push_back(static_cast<int>(rnd() * pairs) % pairs);
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+    for (int p : moved) {
+      const double r = rnd();
+      const size_t i = static_cast<size_t>(p);
+      near[i] = r < 0.2;
+      next[i] = near[i] ? t : t + 0.1 + 15.0 * rnd();
+      s.schedule(p, t, next[i], false);
+    }
+  }
+  CHECK(compared > 1000);
+}
