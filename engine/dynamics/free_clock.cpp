@@ -136,21 +136,77 @@ void free_clock_start(FreeClock& c, const FreeNode& n, const GravityField& g) {
   c.rot.w[0] = n.rate_body_radps;
 }
 
+void free_clock_restart(FreeClock& c, const FreeNode& n, const GravityField& g) {
+  std::vector<TransInterval> tr_past;
+  std::vector<RotInterval> rot_past;
+  tr_past.swap(c.tr_past);
+  rot_past.swap(c.rot_past);
+  if (c.tr.t1_s > c.tr.t0_s) tr_past.push_back(c.tr);
+  if (c.rot.t1_s > c.rot.t0_s) rot_past.push_back(c.rot);
+  const double keep_from = c.keep_from_s;
+  free_clock_start(c, n, g);
+  c.keep_from_s = keep_from;
+  c.tr_past.swap(tr_past);
+  c.rot_past.swap(rot_past);
+}
+
+namespace {
+
+// the current step becomes past (unless degenerate); the past steps no longer wanted go
+template <typename Interval>
+void push_step(std::vector<Interval>& past, Interval& cur, const Interval& next, double keep_from) {
+  if (cur.t1_s > cur.t0_s) past.push_back(cur);
+  cur = next;
+  // a past step is wanted while the one after it starts after keep_from
+  size_t drop = 0;
+  while (drop < past.size() &&
+         (drop + 1 < past.size() ? past[drop + 1].t0_s : cur.t0_s) <= keep_from)
+    ++drop;
+  if (drop > 0) past.erase(past.begin(), past.begin() + static_cast<std::ptrdiff_t>(drop));
+}
+
+// the step of a track holding t (the current one from its start on, else the latest past one
+// starting at or before t)
+template <typename Interval>
+const Interval& step_at(const std::vector<Interval>& past, const Interval& cur, double t) {
+  if (t >= cur.t0_s) return cur;
+  for (size_t i = past.size(); i-- > 0;)
+    if (past[i].t0_s <= t) return past[i];
+  return past.empty() ? cur : past.front();
+}
+
+}  // namespace
+
+void free_clock_push(FreeClock& c, const TransInterval& next) {
+  push_step(c.tr_past, c.tr, next, c.keep_from_s);
+}
+
+void free_clock_push(FreeClock& c, const RotInterval& next) {
+  push_step(c.rot_past, c.rot, next, c.keep_from_s);
+}
+
 bool free_clock_covers(const FreeClock& c, double t) {
   if (!c.on) return false;
-  const double lo_tr = c.have_tr_prev ? c.tr_prev.t0_s : c.tr.t0_s;
-  const double lo_rot = c.have_rot_prev ? c.rot_prev.t0_s : c.rot.t0_s;
+  const double lo_tr = c.tr_past.empty() ? c.tr.t0_s : c.tr_past.front().t0_s;
+  const double lo_rot = c.rot_past.empty() ? c.rot.t0_s : c.rot_past.front().t0_s;
   return t >= std::max(lo_tr, lo_rot) && t <= std::min(c.tr.t1_s, c.rot.t1_s);
+}
+
+void free_clock_translation(const FreeClock& c, double t, Vec3& r, Vec3& v) {
+  trans_state(step_at(c.tr_past, c.tr, t), t, r, v);
+}
+
+void free_clock_attitude(const FreeClock& c, double t, Quat& q, Vec3& w) {
+  Vec4 qv;
+  rot_state(step_at(c.rot_past, c.rot, t), t, qv, w);
+  q = Quat(qv[0], qv[1], qv[2], qv[3]);
 }
 
 FreeNode free_clock_state(const FreeClock& c, double t) {
   FreeNode out;
   out.t_s = t;
-  trans_state(c.have_tr_prev && t < c.tr.t0_s ? c.tr_prev : c.tr, t, out.pos_eci_m,
-              out.vel_eci_mps);
-  Vec4 q;
-  rot_state(c.have_rot_prev && t < c.rot.t0_s ? c.rot_prev : c.rot, t, q, out.rate_body_radps);
-  out.quat_body_to_eci = Quat(q[0], q[1], q[2], q[3]);
+  free_clock_translation(c, t, out.pos_eci_m, out.vel_eci_mps);
+  free_clock_attitude(c, t, out.quat_body_to_eci, out.rate_body_radps);
   return out;
 }
 

@@ -13,6 +13,9 @@
 //    ~1e-8 m at 20 s in LEO), velocity its derivative;
 //  - rotation: Taylor series (free_rotation.hpp), the series itself being the dense output.
 
+#include <limits>
+#include <vector>
+
 #include "dynamics/free_rotation.hpp"
 #include "environment/gravity.hpp"
 
@@ -74,15 +77,18 @@ void trans_fixed_step(double t0_s, const Vec3& r0, const Vec3& v0, const Vec3& a
 void trans_state(const TransInterval& iv, double t_s, Vec3& r, Vec3& v);
 
 /// The clock of a free body: the translation and rotation steps in progress (cur: cur.t0_s <=
-/// t <= cur.t1_s for the run's time t) and the ones before (prev), for dense output over both;
-/// the step proposed next; the density samples at the last two translation step starts; the
-/// drag at the current translation step's start (for the outputs).
+/// t <= cur.t1_s for the run's time t) and the ones before them back to keep_from_s (past,
+/// oldest first: the run asks for states there to refine a fly-by over its last two steps and
+/// to search its last step for a contact), for dense output over all of them; the step proposed
+/// next; the density samples at the last two translation step starts; the drag at the current
+/// translation step's start (for the outputs).
 struct FreeClock {
   bool on = false;
-  TransInterval tr, tr_prev;
-  bool have_tr_prev = false;
-  RotInterval rot, rot_prev;
-  bool have_rot_prev = false;
+  TransInterval tr;
+  std::vector<TransInterval> tr_past;
+  RotInterval rot;
+  std::vector<RotInterval> rot_past;
+  double keep_from_s = -std::numeric_limits<double>::infinity();
   double h_next_s = 1.0;
   int rho_n = 0;
   double rho_t_s[2] = {0.0, 0.0}, rho_kgpm3[2] = {0.0, 0.0};
@@ -91,10 +97,22 @@ struct FreeClock {
 
 /// Starts a clock at node n (degenerate steps there: covered only at n.t_s).
 void free_clock_start(FreeClock& c, const FreeNode& n, const GravityField& g);
+/// Restarts a running clock at node n (its state at n.t_s): the steps before n.t_s are kept
+/// (for t < n.t_s), the steps from n.t_s on are new.
+void free_clock_restart(FreeClock& c, const FreeNode& n, const GravityField& g);
 
-/// Whether the clock can give the state at t_s (within prev or cur of both).
+/// The clock's next translation or rotation step: the current one becomes past (a degenerate
+/// one is dropped), and the past steps that end before keep_from_s are dropped.
+void free_clock_push(FreeClock& c, const TransInterval& next);
+void free_clock_push(FreeClock& c, const RotInterval& next);
+
+/// Whether the clock can give the state at t_s (within its past or current steps of both).
 bool free_clock_covers(const FreeClock& c, double t_s);
 /// The state at t_s (free_clock_covers must hold).
 FreeNode free_clock_state(const FreeClock& c, double t_s);
+/// The position and velocity at t_s (ECI), and the attitude (quaternion normalised, w x y z)
+/// and body rate, each from its own track (covered at t_s).
+void free_clock_translation(const FreeClock& c, double t_s, Vec3& pos_eci_m, Vec3& vel_eci_mps);
+void free_clock_attitude(const FreeClock& c, double t_s, Quat& q, Vec3& rate_body_radps);
 
 }  // namespace mast

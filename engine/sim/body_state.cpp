@@ -1,5 +1,7 @@
 #include "sim/body_state.hpp"
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace mast {
@@ -64,8 +66,44 @@ RigidState body_state_from(const SimData& d, int b, const RigidState& gs) {
   return s;
 }
 
+const RigidState& group_state(const SimData& d, int gi) {
+  const Group& g = d.groups[static_cast<size_t>(gi)];
+  if (!std::isnan(g.attitude_due_s)) {
+    free_clock_attitude(g.clock, g.attitude_due_s, g.state.quat_body_to_eci,
+                        g.state.rate_body_radps);
+    g.attitude_due_s = std::numeric_limits<double>::quiet_NaN();
+  }
+  return g.state;
+}
+
+void complete_group_states(const SimData& d) {
+  for (size_t i = 0; i < d.groups.size(); ++i) group_state(d, static_cast<int>(i));
+}
+
+BodyKinematics body_translation_kinematics(const SimData& d, int b) {
+  const Group& g = d.groups[static_cast<size_t>(d.bodies[b].group)];
+  if (std::isnan(g.attitude_due_s)) return body_kinematics(d, b, g.state);
+  // a free body alone in its group: its CoG is the group's
+  BodyKinematics k;
+  k.cog_m = g.state.pos_m;
+  k.vel_mps = g.state.vel_mps;
+  k.attitude = false;
+  k.free = b != 0 && d.payloads[b].phase == PayloadPhase::kFree;
+  k.t_free_s = b == 0 ? 0.0 : d.payloads[b].result.t_free_s;
+  return k;
+}
+
+void complete_kinematics(const SimData& d, int b, double t, BodyKinematics& k) {
+  const Group& g = d.groups[static_cast<size_t>(d.bodies[b].group)];
+  Vec3 rate_body;
+  free_clock_attitude(g.clock, t, k.quat, rate_body);
+  k.origin_m = k.cog_m - k.quat * d.bodies[b].own_mass.cog_body_m;
+  k.rate_eci_radps = k.quat * rate_body;
+  k.attitude = true;
+}
+
 RigidState body_state_relative(const SimData& d, int b) {
-  return body_state_from(d, b, d.groups[d.bodies[b].group].state);
+  return body_state_from(d, b, group_state(d, d.bodies[b].group));
 }
 
 BodyStateEci body_state_eci(const SimData& d, int b) {
@@ -76,6 +114,7 @@ BodyStateEci body_state_eci(const SimData& d, int b) {
 
 Vec3 body_point_eci(const SimData& d, int b, const Vec3& p) {
   const BodySlot& slot = d.bodies[b];
+  group_state(d, slot.group);
   const Group& g = d.groups[slot.group];
   const Vec3 in_group = slot.in_group.pos_m + slot.in_group.quat_child_to_parent * p;
   return d.ref.state().pos_m + world_point(g, in_group);
@@ -99,6 +138,7 @@ PayloadPhase payload_phase(const SimData& d, int b) {
 }
 
 Momentum total_momentum(const SimData& d) {
+  complete_group_states(d);
   Momentum m;
   for (const Group& g : d.groups) {
     if (g.members.empty()) continue;

@@ -23,6 +23,17 @@ void recompute_group_mass(const SimData& d, Group& g);
 Vec3 world_point(const Group& g, const Vec3& point_group_m);
 Vec3 world_point_velocity(const Group& g, const Vec3& point_group_m);
 
+/// Group gi's state now (relative frame): a free body on its own clock has its attitude filled
+/// in from its clock when first asked since its last step (Group::attitude_due_s).
+const RigidState& group_state(const SimData& d, int gi);
+/// Fills in the attitude of every such group (before a reader that takes Group::state as it is).
+void complete_group_states(const SimData& d);
+/// A free body's kinematics for the clearance checks without its attitude (quat, origin_m,
+/// rate_eci_radps left as they are; its group's attitude is due), else body_kinematics.
+BodyKinematics body_translation_kinematics(const SimData& d, int body);
+/// The rest of a body's kinematics at t_s from its group's clock (its attitude at t_s).
+void complete_kinematics(const SimData& d, int body, double t_s, BodyKinematics& k);
+
 /// A body's CoG state when its group is in group_state (relative frame).
 RigidState body_state_from(const SimData& d, int body, const RigidState& group_state);
 /// A body's CoG state now, relative frame.

@@ -129,6 +129,22 @@ double ClearanceMonitor::surface_distance(int a, int b, const BodyKinematics& ka
 std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinematics>& k,
                                           const FlybyRefiner& refine, const Vec3& ref_pos,
                                           bool all_pairs, bool output_time) {
+  std::vector<BodyKinematics> given = k;
+  return update(t, given, AttitudeFill{}, refine, ref_pos, all_pairs, output_time);
+}
+
+void ClearanceMonitor::need_attitude(std::vector<BodyKinematics>& k, int b, double t) const {
+  BodyKinematics& kb = k[static_cast<size_t>(b)];
+  if (kb.attitude) return;
+  if (fill_ == nullptr || !*fill_)
+    throw std::logic_error("clearance: a body's attitude is left out and no fill is given");
+  (*fill_)(b, t, kb);
+}
+
+std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>& k,
+                                          const AttitudeFill& fill, const FlybyRefiner& refine,
+                                          const Vec3& ref_pos, bool all_pairs, bool output_time) {
+  fill_ = &fill;
   std::vector<int> touched;
   safe_step_s_ = std::numeric_limits<double>::infinity();
   const bool swept_ok = have_prev_ && k_prev_.size() == k.size() && t > t_prev_s_;
@@ -156,10 +172,11 @@ std::vector<int> ClearanceMonitor::update(double t, const std::vector<BodyKinema
   k_prev_ = k;
   t_prev_s_ = t;
   have_prev_ = true;
+  fill_ = nullptr;
   return touched;
 }
 
-void ClearanceMonitor::check_pair(int i, double t, const std::vector<BodyKinematics>& k,
+void ClearanceMonitor::check_pair(int i, double t, std::vector<BodyKinematics>& k,
                                   const FlybyRefiner& refine, const Vec3& ref_pos, bool swept_ok,
                                   std::vector<int>& touched) {
   PairState& p = pairs_[static_cast<size_t>(i)];
@@ -167,6 +184,8 @@ void ClearanceMonitor::check_pair(int i, double t, const std::vector<BodyKinemat
   const BodyKinematics& kb = k[static_cast<size_t>(p.b)];
   const bool active = p.a == 0 ? kb.free : (ka.free || kb.free);
   if (!active) return;
+  need_attitude(k, p.a, t);
+  need_attitude(k, p.b, t);
   ++pair_checks_;
   p.t_checked_s = t;
   const bool was_active = p.active;
@@ -351,9 +370,12 @@ void ClearanceMonitor::track_flyby(PairState& p, double t, double d, double dc, 
   p.n_samples = std::min(2, p.n_samples + 1);
 }
 
-bool ClearanceMonitor::swept_check(PairState& p, const std::vector<BodyKinematics>& k, double t,
+bool ClearanceMonitor::swept_check(PairState& p, std::vector<BodyKinematics>& k, double t,
                                    const Vec3& ref_pos) {
   const size_t a = static_cast<size_t>(p.a), b = static_cast<size_t>(p.b);
+  // (the bodies at the last call: their attitude then, when it was left out)
+  need_attitude(k_prev_, p.a, t_prev_s_);
+  need_attitude(k_prev_, p.b, t_prev_s_);
   ++swept_tests_;
   SweptContact c;
   try {

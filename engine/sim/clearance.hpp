@@ -56,6 +56,9 @@ struct BodyKinematics {
   Vec3 rate_eci_radps = Vec3::Zero();
   /// Free (separated, no joint, no actuator, off its rail); the upper stage never is.
   bool free = false;
+  /// quat, origin_m and rate_eci_radps are filled in (a free body's are filled in by the
+  /// monitor's AttitudeFill when a check needs them).
+  bool attitude = true;
   /// When it became free, s.
   double t_free_s = 0.0;
 };
@@ -132,6 +135,10 @@ constexpr size_t kMaxReapproaches = 2000;
 using FlybyRefiner =
     std::function<double(int a, int b, double t_from_s, double& t_min_s, PairSample* at_min)>;
 
+/// Fills in a body's attitude (BodyKinematics::attitude false: quat, origin_m, rate_eci_radps)
+/// at t_s, the time of the update it was given at.
+using AttitudeFill = std::function<void(int body, double t_s, BodyKinematics& k)>;
+
 /// A pair the checks cannot decide (the swept test would not end): the run must stop.
 class PairCheckFailure : public std::runtime_error {
  public:
@@ -152,6 +159,12 @@ class ClearanceMonitor {
   std::vector<int> update(double t_s, const std::vector<BodyKinematics>& k,
                           const FlybyRefiner& refine, const Vec3& ref_pos_eci_m = Vec3::Zero(),
                           bool all_pairs = false, bool output_time = false);
+  /// The same with bodies whose attitude is left out (BodyKinematics::attitude false): fill
+  /// gives it when a check needs it (in k, and in the bodies kept for the next call's swept
+  /// test).
+  std::vector<int> update(double t_s, std::vector<BodyKinematics>& k, const AttitudeFill& fill,
+                          const FlybyRefiner& refine, const Vec3& ref_pos_eci_m, bool all_pairs,
+                          bool output_time);
   /// With the broad phase off (the brute-force baseline), GJK runs on every monitored pair at
   /// every update. On by default; reset() keeps the setting.
   void set_broad_phase(bool on) { broad_phase_ = on; }
@@ -192,7 +205,7 @@ class ClearanceMonitor {
   }
   bool record_samples_ = true;
   // one pair's check at t_s; a new geometric contact is appended to touched
-  void check_pair(int pair, double t_s, const std::vector<BodyKinematics>& k,
+  void check_pair(int pair, double t_s, std::vector<BodyKinematics>& k,
                   const FlybyRefiner& refine, const Vec3& ref_pos, bool swept_ok,
                   std::vector<int>& touched);
   // the pair's next check after one at t_s
@@ -201,7 +214,7 @@ class ClearanceMonitor {
   void track_flyby(PairState& p, double t_s, double d_m, double dc_m, double rdot_prev_mps,
                    double rdot_mps, const FlybyRefiner& refine);
   // the swept test of one pair over the step since the last call; true on a new contact
-  bool swept_check(PairState& p, const std::vector<BodyKinematics>& k, double t_s,
+  bool swept_check(PairState& p, std::vector<BodyKinematics>& k, double t_s,
                    const Vec3& ref_pos);
   double safe_step_s_ = std::numeric_limits<double>::infinity();
   bool broad_phase_ = true;
@@ -214,6 +227,9 @@ class ClearanceMonitor {
   std::vector<int> due_;
   std::vector<Vec3> pos_buf_, vel_buf_;
   std::vector<char> free_buf_;
+  // a body's attitude at t_s in k (from fill_ when left out)
+  void need_attitude(std::vector<BodyKinematics>& k, int body, double t_s) const;
+  const AttitudeFill* fill_ = nullptr;
   /// The bodies at the last call and its time (the swept test's start).
   std::vector<BodyKinematics> k_prev_;
   double t_prev_s_ = 0.0;

@@ -22,6 +22,7 @@
 // body is in ODE (OdeWorld::body_count() == 0), e.g. in a coast or free flight.
 
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -114,8 +115,14 @@ struct Group {
   /// In the group frame: CoG from the lead's origin, inertia.
   MassProperties mass;
   InertialParams inertial;
-  /// Of the group's CoG, orientation of the group frame (relative frame).
-  RigidState state;
+  /// Of the group's CoG, orientation of the group frame (relative frame). A free body on its
+  /// own clock has its translation here after every step but its attitude (quaternion, body
+  /// rate) only once asked for (group_state in sim/body_state.hpp): while attitude_due_s is not
+  /// NaN, the attitude here is stale and the clock's at attitude_due_s is the body's. A step
+  /// then costs nothing for the attitude of a body nobody looks at (mutable: filled in on a
+  /// const query).
+  mutable RigidState state;
+  mutable double attitude_due_s = std::numeric_limits<double>::quiet_NaN();
   /// Set while the group is hosted in ODE.
   OdeBody ode_body = kNoOde;
   /// Torque about the CoG applied this ODE step, and the spin angular momentum at the step's

@@ -2,6 +2,7 @@
 // the run with a NumericalFailure that names the body; and the relative frame is re-centred
 // when the upper composite drifts far.
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -12,14 +13,6 @@
 
 namespace mast {
 
-namespace {
-
-// a state is a runaway when it leaves any plausible range for a separation analysis
-constexpr double kRunawayPos_m = 1e9;
-constexpr double kRunawayVel_mps = 1e5;
-constexpr double kRunawayRate_radps = 1e4;
-
-}  // namespace
 
 void check_state(const SimModel& m, const SimData& d, double t_s) {
   // runs every step: the message is built only when a check fails
@@ -33,8 +26,12 @@ void check_state(const SimModel& m, const SimData& d, double t_s) {
     if (g.members.empty()) continue;
     const RigidState& s = g.state;
     const std::string& who = body_name(m.scenario, g.members.front());
+    // (a free body on its own clock whose attitude is not asked for: its rotation is checked
+    // at its clock's nodes, sim/stage_free_flight.cpp)
+    const bool attitude = std::isnan(g.attitude_due_s);
     if (!s.pos_m.allFinite() || !s.vel_mps.allFinite() ||
-        !s.quat_body_to_eci.coeffs().allFinite() || !s.rate_body_radps.allFinite())
+        (attitude &&
+         (!s.quat_body_to_eci.coeffs().allFinite() || !s.rate_body_radps.allFinite())))
       fail(who, "non-finite state of ", who, " at t = ", t_s, " s");
     if (s.pos_m.norm() > kRunawayPos_m)
       fail(who, "runaway position of ", who, " at t = ", t_s, " s: ", s.pos_m.norm(),
@@ -42,7 +39,7 @@ void check_state(const SimModel& m, const SimData& d, double t_s) {
     if (s.vel_mps.norm() > kRunawayVel_mps)
       fail(who, "runaway velocity of ", who, " at t = ", t_s, " s: ", s.vel_mps.norm(),
            " m/s relative to the reference point (limit ", kRunawayVel_mps, " m/s)");
-    if (s.rate_body_radps.norm() > kRunawayRate_radps)
+    if (attitude && s.rate_body_radps.norm() > kRunawayRate_radps)
       fail(who, "runaway body rate of ", who, " at t = ", t_s, " s: ", s.rate_body_radps.norm(),
            " rad/s (limit ", kRunawayRate_radps, " rad/s)");
     check_above_ground(who, t_s, ref.pos_m + s.pos_m, m.scenario.sim.gravity.earth);

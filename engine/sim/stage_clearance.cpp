@@ -88,7 +88,7 @@ double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double t_
   // starts there
   t_min = d.t_s;
   const auto current = [&](int body) {
-    return body_kinematics(d, body, d.groups[d.bodies[body].group].state);
+    return body_kinematics(d, body, group_state(d, d.bodies[body].group));
   };
   double best = d.clearance.surface_distance(a, b, current(a), current(b));
   fill_sample(at, t_min, best, current(a), current(b));
@@ -112,15 +112,20 @@ void update_clearance(const SimModel& m, SimData& d) {
   d.clearance.set_record_samples(m.options.record_pair_samples);
   std::vector<BodyKinematics>& k = d.kinematics_buf;
   k.resize(d.bodies.size());
-  for (int b = 0; b < n; ++b) k[b] = body_kinematics(d, b, d.groups[d.bodies[b].group].state);
+  // (a free body on its own clock without its attitude: filled in from its clock by the checks
+  // that need it, at this update or, for the swept test, at the one before)
+  for (int b = 0; b < n; ++b) k[b] = body_translation_kinematics(d, b);
   const SimData& cd = d;
+  const AttitudeFill fill = [&cd](int b, double t, BodyKinematics& kb) {
+    complete_kinematics(cd, b, t, kb);
+  };
   // an output time (as output_due will find): pairs.csv's rows are current
   const bool output_time =
       d.t_s >= static_cast<double>(d.next_output_index) * m.scenario.sim.output_dt_s;
   std::vector<int> touched;
   try {
     touched = d.clearance.update(
-        d.t_s, k,
+        d.t_s, k, fill,
         [&](int a, int b, double t_from, double& t_min, PairSample* at) {
           return refine_flyby(m, cd, a, b, t_from, t_min, at);
         },
@@ -144,7 +149,7 @@ void update_clearance(const SimModel& m, SimData& d) {
     if (!m.scenario.collision.continue_after_collision) d.stopped = true;
   }
   // a run stopped by a contact: every pair's latest values are current (pairs.csv's last rows)
-  if (d.stopped) d.clearance.update(d.t_s, k, nullptr, d.ref.state().pos_m, true, false);
+  if (d.stopped) d.clearance.update(d.t_s, k, fill, nullptr, d.ref.state().pos_m, true, false);
 }
 
 }  // namespace mast

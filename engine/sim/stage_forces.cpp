@@ -109,10 +109,14 @@ void record_step_start(const SimModel& m, SimData& d, const OdeWorld& w, double 
     gl.torque_body_nm += s.quat_body_to_eci * h.torque_body_nm +
                          (s.pos_m - d.groups[gi].state.pos_m).cross(h.force_eci_n);
   }
+  // (no host load: every entry is zero already)
+  if (rec.body_host_loads.empty()) return;
   for (size_t i = 0; i < d.groups.size(); ++i) {
-    rec.loads[i].force_eci_n += d.host_group_loads[i].force_eci_n;
-    rec.loads[i].torque_body_nm +=
-        d.groups[i].state.quat_body_to_eci.conjugate() * d.host_group_loads[i].torque_body_nm;
+    const ExternalLoads& gl = d.host_group_loads[i];
+    rec.loads[i].force_eci_n += gl.force_eci_n;
+    if (!gl.torque_body_nm.isZero(0.0))
+      rec.loads[i].torque_body_nm +=
+          group_state(d, static_cast<int>(i)).quat_body_to_eci.conjugate() * gl.torque_body_nm;
   }
   d.host_loads.assign(d.host_loads.size(), ExternalLoads{});
 }

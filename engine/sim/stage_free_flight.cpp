@@ -9,13 +9,30 @@
 #include <cmath>
 #include <limits>
 
+#include <sstream>
+#include <string>
+
+#include "core/errors.hpp"
 #include "environment/atmosphere.hpp"
+#include "sim/body_state.hpp"
 
 #include "sim/stages.hpp"
 
 namespace mast {
 
 namespace {
+
+std::string rotation_failure(const SimModel& m, const Group& g, double t, const Vec4& q,
+                             const Vec3& w) {
+  std::ostringstream what;
+  const std::string& who = body_name(m.scenario, g.members.front());
+  if (!q.allFinite() || !w.allFinite())
+    what << "non-finite state of " << who << " at t = " << t << " s";
+  else
+    what << "runaway body rate of " << who << " at t = " << t << " s: " << w.norm()
+         << " rad/s (limit " << kRunawayRate_radps << " rad/s)";
+  return what.str();
+}
 
 RigidState relative_state(const FreeNode& n, const Vec3& ref_pos, const Vec3& ref_vel) {
   RigidState s;
@@ -83,21 +100,25 @@ void translation_steps(const SimModel& m, SimData& d, Group& g, double t1, doubl
                               std::min(t_stop, e.t1_s + cap), grav, l, next, nullptr);
     }
     d.substeps += 1;
-    c.tr_prev = c.tr;
-    c.have_tr_prev = c.tr.t1_s > c.tr.t0_s;
-    c.tr = next;
+    free_clock_push(c, next);
   }
 }
 
 // rotation steps of the clock until its current step covers t1 under a body-axes torque
 // (ending there at the latest when t_stop_s is t1: a host's load)
-void rotation_steps(SimData& d, Group& g, double t1, double t_stop, const Vec3& torque_body) {
+void rotation_steps(const SimModel& m, SimData& d, Group& g, double t1, double t_stop,
+                    const Vec3& torque_body) {
   FreeClock& c = g.clock;
   const double t_from = c.rot.t1_s;
   while (c.rot.t1_s < t1) {
     Vec4 q;
     Vec3 w;
     rot_state(c.rot, c.rot.t1_s, q, w);
+    // a non-finite or runaway rotation is caught at the clock's nodes (its attitude between
+    // them is computed only when asked for)
+    if (!q.allFinite() || !w.allFinite() || w.norm() > kRunawayRate_radps)
+      throw NumericalFailure(body_name(m.scenario, g.members.front()), c.rot.t1_s,
+                             rotation_failure(m, g, c.rot.t1_s, q, w));
     RotInterval next;
     rot_series(c.rot.t1_s, q, w, g.inertial, torque_body,
                std::min(kRotMaxStep_s, t_stop - c.rot.t1_s), next);
@@ -107,15 +128,17 @@ void rotation_steps(SimData& d, Group& g, double t1, double t_stop, const Vec3& 
     if (next.t1_s > t_stop) next.t1_s = t_stop;
     if (next.order < kRotOrder && std::isfinite(t_stop)) next.order = kRotOrder;
     d.substeps += 1;
-    c.rot_prev = c.rot;
-    c.have_rot_prev = c.rot.t1_s > c.rot.t0_s;
-    c.rot = next;
+    free_clock_push(c, next);
   }
 }
 
 void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double t1) {
   Group& g = d.groups[static_cast<size_t>(gi)];
   FreeClock& c = g.clock;
+  // the states back to the start of the step before stay at hand (the fly-by refinement over
+  // the last two steps, the swept test over the last)
+  const StepRecord& before = d.step_record_before;
+  c.keep_from_s = before.start_states.empty() ? t0 : std::min(t0, before.t0_s);
   if (!c.on) {
     // the clock starts where the body is at the step's start
     FreeNode n;
@@ -133,19 +156,23 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
     const double h_next = c.h_next_s;
     const int rho_n = c.rho_n;
     const double rt[2] = {c.rho_t_s[0], c.rho_t_s[1]}, rr[2] = {c.rho_kgpm3[0], c.rho_kgpm3[1]};
-    free_clock_start(c, n, m.scenario.sim.gravity);
+    free_clock_restart(c, n, m.scenario.sim.gravity);
     c.h_next_s = h_next;
     c.rho_n = rho_n;
     c.rho_t_s[0] = rt[0], c.rho_t_s[1] = rt[1], c.rho_kgpm3[0] = rr[0], c.rho_kgpm3[1] = rr[1];
     translation_steps(m, d, g, t1, t1, host.force_eci_n);
-    rotation_steps(d, g, t1, t1, n.quat_body_to_eci.conjugate() * host.torque_body_nm);
-    c.have_tr_prev = c.have_rot_prev = false;
+    rotation_steps(m, d, g, t1, t1, n.quat_body_to_eci.conjugate() * host.torque_body_nm);
   }
   const double far = std::numeric_limits<double>::infinity();
   translation_steps(m, d, g, t1, far, Vec3::Zero());
-  rotation_steps(d, g, t1, far, Vec3::Zero());
+  rotation_steps(m, d, g, t1, far, Vec3::Zero());
+  // the translation at t1; the attitude when asked for (group_state)
   const CartesianState ref = d.ref.state();
-  g.state = relative_state(free_clock_state(c, t1), ref.pos_m, ref.vel_mps);
+  Vec3 r, v;
+  free_clock_translation(c, t1, r, v);
+  g.state.pos_m = r - ref.pos_m;
+  g.state.vel_mps = v - ref.vel_mps;
+  g.attitude_due_s = t1;
 }
 
 }  // namespace
@@ -168,6 +195,7 @@ void free_flight(const SimModel& m, SimData& d, double t0, double t1) {
   for (size_t i = 0; i < d.groups.size(); ++i) {
     Group& g = d.groups[i];
     if (g.members.empty() || g.ode_body != kNoOde) {
+      if (g.clock.on) group_state(d, static_cast<int>(i));
       g.clock.on = false;
       continue;
     }

@@ -113,6 +113,11 @@ bool command_separation(const SimModel& m, SimData& d, OdeWorld& w, int body);
 void update_clearance(const SimModel& m, SimData& d);
 
 // --- checks ------------------------------------------------------------------------------
+/// A state is a runaway when it leaves any plausible range for a separation analysis: position
+/// from the reference point, m, velocity relative to it, m/s, body rate, rad/s.
+constexpr double kRunawayPos_m = 1e9;
+constexpr double kRunawayVel_mps = 1e5;
+constexpr double kRunawayRate_radps = 1e4;
 /// Throws NumericalFailure for a non-finite or runaway state at t_s.
 void check_state(const SimModel& m, const SimData& d, double t_s);
 /// Re-centres the relative frame on the upper composite when it has drifted far (not while

@@ -317,10 +317,10 @@ TEST_CASE("free clock: ends of the steps exactly; coverage over both tracks") {
   const InertialParams ip = make_inertial_params({10.0, Vec3::Zero(), Mat3::Identity()});
   TransInterval tr;
   trans_step(3.0, c.tr.r1, c.tr.v1, c.tr.a1, 1.0, 4.0, g, {}, tr, nullptr);
-  c.tr_prev = c.tr, c.tr = tr, c.have_tr_prev = true;
+  free_clock_push(c, tr);
   RotInterval rot;
   rot_series(3.0, c.rot.q[0], c.rot.w[0], ip, Vec3::Zero(), 2.0, rot);
-  c.rot_prev = c.rot, c.rot = rot, c.have_rot_prev = true;
+  free_clock_push(c, rot);
   CHECK(free_clock_covers(c, 3.5));
   CHECK(free_clock_covers(c, 4.0));
   CHECK_FALSE(free_clock_covers(c, 4.1));  // the translation ends at 4 s
