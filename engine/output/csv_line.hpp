@@ -1,12 +1,14 @@
 #pragma once
-// One CSV row built with std::to_chars (the same text as printf's "%.Nf" / "%.Ng" in the C
-// locale, by the standard's definition of to_chars with a format and a precision, at a fraction
-// of printf's cost: trajectory.csv of a one-day vega_ssms run has 181,000 rows of 21 numbers),
-// then written with one fwrite. The buffer is kept between rows (no allocation per row).
+// One CSV row built with fixed_text / general_text (output/decimal_text.hpp: the same text as
+// printf's "%.Nf" / "%.Ng" in the C locale, at half std::to_chars's cost and a fraction of
+// printf's: trajectory.csv of a one-day vega_ssms run has 181,000 rows of 19 numbers), then
+// written with one fwrite. The buffer is kept between rows (no allocation per row).
 
 #include <charconv>
 #include <cstdio>
 #include <string>
+
+#include "output/decimal_text.hpp"
 
 namespace mast {
 
@@ -14,12 +16,13 @@ class CsvLine {
  public:
   /// printf("%.*f", precision, v)
   CsvLine& fixed(double v, int precision) {
-    return put(std::to_chars(tmp_, tmp_ + sizeof tmp_, v, std::chars_format::fixed, precision));
+    row_.append(tmp_, fixed_text(tmp_, tmp_ + sizeof tmp_, v, precision));
+    return *this;
   }
   /// printf("%.*g", precision, v)
   CsvLine& general(double v, int precision) {
-    return put(
-        std::to_chars(tmp_, tmp_ + sizeof tmp_, v, std::chars_format::general, precision));
+    row_.append(tmp_, general_text(tmp_, tmp_ + sizeof tmp_, v, precision));
+    return *this;
   }
   CsvLine& integer(long long v) { return put(std::to_chars(tmp_, tmp_ + sizeof tmp_, v)); }
   CsvLine& text(const std::string& s) {
@@ -45,11 +48,13 @@ class CsvLine {
 
  private:
   CsvLine& put(std::to_chars_result r) {
-    // (a %.Nf of 1e308 needs 309 digits + N: tmp_ holds them; a failure would be a bug here)
-    if (r.ec == std::errc()) row_.append(tmp_, r.ptr);
-    else row_ += "nan";
+    if (r.ec == std::errc())
+      row_.append(tmp_, r.ptr);
+    else
+      row_ += "nan";
     return *this;
   }
+  // (a %.Nf of 1e308 needs 309 digits + N: tmp_ holds them)
   char tmp_[400];
   std::string row_;
 };

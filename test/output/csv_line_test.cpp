@@ -1,5 +1,5 @@
-// CsvLine (to_chars) writes the same text as printf's %.Nf / %.Ng, which the run's CSV files
-// used before: every output stays byte-identical.
+// CsvLine (output/decimal_text.hpp) writes the same text as printf's %.Nf / %.Ng, which the
+// run's CSV files used before: every output stays byte-identical.
 
 #include "output/csv_line.hpp"
 
