@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace mast {
 
@@ -30,13 +31,17 @@ Geodetic geodetic_from_ecef(const Vec3& pos_ecef_m) {
     g.alt_m = -kA_m;
     return g;
   }
-  // bowring: iterate the parametric latitude beta and the geodetic latitude phi
+  // bowring: iterate the parametric latitude beta and the geodetic latitude phi, five times;
+  // once phi comes out with the same bits as before, beta and phi are at a fixed point of the
+  // iteration and the remaining passes would repeat them exactly (mostly after three)
   const double ep2 = e2 / (1.0 - e2);
   double beta = std::atan2(z, (1.0 - kF) * p);
   double phi = 0.0;
   for (int i = 0; i < 5; ++i) {
     const double sb = std::sin(beta), cb = std::cos(beta);
-    phi = std::atan2(z + ep2 * b * sb * sb * sb, p - e2 * kA_m * cb * cb * cb);
+    const double next = std::atan2(z + ep2 * b * sb * sb * sb, p - e2 * kA_m * cb * cb * cb);
+    if (i > 0 && std::memcmp(&next, &phi, sizeof phi) == 0) break;
+    phi = next;
     beta = std::atan2((1.0 - kF) * std::sin(phi), std::cos(phi));
   }
   const double sp = std::sin(phi), cp = std::cos(phi);

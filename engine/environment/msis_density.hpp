@@ -14,8 +14,9 @@ struct Geodetic {
   double lat_rad = 0, lon_rad = 0, alt_m = 0;
 };
 
-/// Geodetic latitude, longitude and height of an ECEF position (Bowring's iteration, converged
-/// to < 1 mm from the ground to 10,000 km). At the Earth's centre: latitude 0, height -a.
+/// Geodetic latitude, longitude and height of an ECEF position (five passes of Bowring's
+/// iteration, fewer when it has reached a fixed point, with the same result; converged to
+/// < 1 mm from the ground to 10,000 km). At the Earth's centre: latitude 0, height -a.
 Geodetic geodetic_from_ecef(const Vec3& pos_ecef_m);
 
 /// Day of the year (1 to 366) and seconds of the day of a UTC Julian date.

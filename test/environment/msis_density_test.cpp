@@ -3,6 +3,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <utility>
+#include <vector>
 
 using namespace mast;
 
@@ -21,7 +25,49 @@ Vec3 ecef_of(double lat_deg, double lon_deg, double h_m) {
               (n * (1 - e2) + h_m) * std::sin(lat));
 }
 
+// bowring's iteration with its five passes always taken (what geodetic_from_ecef did before
+// it stopped at a fixed point): latitude and height
+std::pair<double, double> five_passes(const Vec3& r) {
+  const double e2 = kF * (2.0 - kF), b = kA * (1.0 - kF), ep2 = e2 / (1.0 - e2);
+  const double p = std::hypot(r.x(), r.y()), z = r.z();
+  double beta = std::atan2(z, (1.0 - kF) * p), phi = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const double sb = std::sin(beta), cb = std::cos(beta);
+    phi = std::atan2(z + ep2 * b * sb * sb * sb, p - e2 * kA * cb * cb * cb);
+    beta = std::atan2((1.0 - kF) * std::sin(phi), std::cos(phi));
+  }
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  return {phi, p * cp + z * sp - kA * kA / (kA / std::sqrt(1.0 - e2 * sp * sp))};
+}
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
 }  // namespace
+
+TEST_CASE("msis_density: geodetic coordinates bit-equal to the five passes of Bowring's") {
+  std::mt19937_64 gen(80);
+  auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(gen() >> 11) * 0x1.0p-53);
+  };
+  std::vector<Vec3> r = {Vec3(0, 0, 6356752.0), Vec3(0, 0, -7e6), Vec3(7e6, 0, 0),
+                         Vec3(-7e6, 1e-9, 0),   Vec3(1, 1, 1),    Vec3(4e6, -4e6, 4e6)};
+  for (int k = 0; k < 100000; ++k) {
+    Vec3 u(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    if (u.norm() < 1e-3) continue;
+    // the ground to the geostationary orbit, a tenth near the surface
+    const double h = k % 10 == 0 ? uniform(-5e3, 10e3) : uniform(0, 36000e3);
+    r.push_back((6378137.0 + h) * u.normalized());
+  }
+  int bad = 0;
+  for (const Vec3& x : r) {
+    const Geodetic g = geodetic_from_ecef(x);
+    const auto [lat, alt] = five_passes(x);
+    if (!same_bits(g.lat_rad, lat) || !same_bits(g.alt_m, alt)) ++bad;
+  }
+  CHECK(bad == 0);
+}
 
 TEST_CASE("msis_density: geodetic coordinates invert the closed form to < 1 mm") {
   for (double lat : {-90.0, -60.0, -0.5, 0.0, 23.4, 45.0, 89.9, 90.0}) {
