@@ -97,6 +97,12 @@ void Simulation::prescribe_upper_stage(double t_s, const BodyStateEci& s) {
   if (!options_.host_driven) throw std::logic_error("the simulation is not in host-driven mode");
   ahead_ = false;
   mast::prescribe_upper_stage(model(), data_, *world_, t_s, s);
+  settle();
+}
+
+void Simulation::settle() {
+  complete_group_states(data_);
+  complete_group_states(scratch_);
 }
 
 void Simulation::step() {
@@ -105,9 +111,15 @@ void Simulation::step() {
   const bool sample = mast::step(model(), data_, *world_, scenario_->sim.t_end_s);
   world_busy_ = false;
   if (sample && sampler_) sampler_(*this);
+  settle();
 }
 
 void Simulation::advance_to(double t_s) {
+  // (on every way out, a numerical failure's too)
+  struct Settle {
+    Simulation& sim;
+    ~Settle() { sim.settle(); }
+  } settle_on_exit{*this};
   const double t_end = scenario_->sim.t_end_s;
   double target = std::min(t_s, t_end);
   if (options_.host_driven) target = std::min(target, data_.host.t1_s);
@@ -204,6 +216,10 @@ void Simulation::look_ahead_to(double t_s) {
 }
 
 void Simulation::commit_look_ahead() {
+  struct Settle {
+    Simulation& sim;
+    ~Settle() { sim.settle(); }
+  } settle_on_exit{*this};
   if (!ahead_) return;
   const double t = ahead_t_s_;
   ahead_ = false;
@@ -237,6 +253,7 @@ void Simulation::restore(const SimData& saved) {
     throw std::logic_error("the saved state is of another scenario");
   data_ = saved;
   ahead_ = false;
+  settle();
 }
 
 void Simulation::add_host_load(int b, const Vec3& force_eci_n, const Vec3& torque_body_nm) {

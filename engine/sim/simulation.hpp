@@ -178,6 +178,10 @@ class Simulation {
   void present_within_step(double t_s);
   // a command at a looked-ahead time: the step to it taken for real first
   void commit_look_ahead();
+  // at the end of every call that steps: the free bodies' attitudes are computed (a free body
+  // on its own clock has them only when asked for), so that a query (const) writes nothing and
+  // any number of threads may query at once
+  void settle();
   // the data body_state_relative and body_point_eci read (the scratch of a look ahead that
   // integrated to its time)
   const SimData& bodies_data() const { return ahead_ && ahead_direct_ ? scratch_ : data_; }

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "sim/body_state.hpp"
+#include "sim/simulation.hpp"
 #include "sim/step.hpp"
 #include "sim_fixture.hpp"
 
@@ -122,4 +123,27 @@ TEST_CASE("a fast spinner's clock covers the run's last two steps") {
     CHECK_FALSE(free_clock_covers(c, t_before - 0.2));
   }
   CHECK(rot_steps_kept > 20);
+}
+
+TEST_CASE("a Simulation's calls that step leave no attitude to compute: a query writes nothing") {
+  // (mast.h's honest const: any number of threads may query one handle at once)
+  auto sc = spinner_scenario(200.0, 0.5);
+  Simulation sim(sc);
+  auto settled = [&sim]() {
+    for (const Group& g : sim.data().groups)
+      if (!std::isnan(g.attitude_due_s)) return false;
+    return true;
+  };
+  int free_groups = 0;
+  for (const Group& g : sim.data().groups) free_groups += g.members.empty() ? 0 : 1;
+  REQUIRE(free_groups >= 3);
+  for (double t : {0.5, 3.7, 50.0, 120.25}) {
+    sim.advance_to(t);
+    CHECK(settled());
+  }
+  sim.step();
+  CHECK(settled());
+  sim.run_to_end();
+  CHECK(settled());
+  CHECK(sim.finished());
 }
