@@ -59,15 +59,17 @@ struct MsisOutput {
 
 /// Evaluates NRLMSISE-00 at in. Inputs outside their documented ranges are the caller's
 /// responsibility (the scenario loader checks the space-weather keys). The terms that depend
-/// only on the day of the year and the daily Ap (the seasons of each parameter set, the daily
-/// Ap responses) are kept between calls in a cache of the calling thread (thread_local: each
-/// campaign worker has its own, nothing is shared), recomputed when the day or Ap changes; and
-/// the cosines of a call that are the same function of the same constant are computed once.
-/// The result is bit-identical to nrlmsise00_uncached's.
+/// only on the day of the year and the activity inputs (each parameter set's seasons, its
+/// responses to the daily Ap and the 3-hour ap history) are kept between calls in a cache of the
+/// calling thread (thread_local: each campaign worker has its own, nothing is shared),
+/// recomputed when the day or the activity changes (compared bit for bit); and
+/// the cosines of a call that are the same function of the same constant, and a profile's Bates
+/// temperature at one height, are computed once. The result is bit-identical to
+/// nrlmsise00_uncached's (test/environment/nrlmsise00_cache_test.cpp).
 MsisOutput nrlmsise00(const MsisInput& in);
 
 /// nrlmsise00 with every term recomputed at each call (no cache): the reference the cache is
-/// tested against. About 1.5 times nrlmsise00's cost.
+/// tested against. 1.5 (daily Ap) to 1.8 (3-hour ap) times nrlmsise00's cost.
 MsisOutput nrlmsise00_uncached(const MsisInput& in);
 
 }  // namespace mast
