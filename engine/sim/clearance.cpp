@@ -94,12 +94,12 @@ void ClearanceMonitor::reset(std::vector<BodyGeometry> geometry, const Collision
   spec_ = spec;
   pairs_.clear();
   const int n = static_cast<int>(geometry_.size());
+  pairs_.reserve(static_cast<size_t>(n) * static_cast<size_t>(std::max(n - 1, 0)) / 2);
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
-      PairState p;
-      p.a = a;
-      p.b = b;
-      pairs_.push_back(p);
+      pairs_.emplace_back();
+      pairs_.back().a = a;
+      pairs_.back().b = b;
     }
   safe_step_s_ = std::numeric_limits<double>::infinity();
   narrow_checks_ = 0;

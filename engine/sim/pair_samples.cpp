@@ -14,15 +14,26 @@ bool by_time(const PairSample& x, const PairSample& y) {
   return x.t_s < y.t_s;
 }
 
-// inserts s in time order (it is the newest, or close to it)
-template <class C>
-void insert_sorted(C& c, const PairSample& s) {
-  auto it = c.end();
-  while (it != c.begin() && std::prev(it)->t_s > s.t_s) --it;
-  c.insert(it, s);
+}  // namespace
+
+void PairSampleLog::Recent::pop_front() {
+  ++head;
+  if (head == v.size()) {
+    v.clear();
+    head = 0;
+  } else if (head >= 64 && 2 * head >= v.size()) {
+    v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(head));
+    head = 0;
+  }
 }
 
-}  // namespace
+void PairSampleLog::Recent::insert_sorted(const PairSample& s) {
+  // in time order (it is the newest, or close to it)
+  auto it = v.end();
+  const auto first = v.begin() + static_cast<std::ptrdiff_t>(head);
+  while (it != first && std::prev(it)->t_s > s.t_s) --it;
+  v.insert(it, s);
+}
 
 const char* pair_sample_kind_name(PairSampleKind k) {
   switch (k) {
@@ -44,7 +55,8 @@ void PairSampleLog::add(const PairSample& s) {
     min_ = s;
     have_min_ = true;
     have_prev_ = have_next_ = false;
-    for (auto it = recent_.rbegin(); it != recent_.rend(); ++it) {
+    for (auto it = recent_.end(); it != recent_.begin();) {
+      --it;
       if (it->kind != PairSampleKind::kCheck) continue;
       if (it->t_s > s.t_s) min_next_ = *it, have_next_ = true;
       if (it->t_s < s.t_s) {
@@ -62,7 +74,7 @@ void PairSampleLog::add(const PairSample& s) {
     commit(s);
     return;
   }
-  insert_sorted(recent_, s);
+  recent_.insert_sorted(s);
   // the history a window opening now can reach (a mark comes at most two steps after its
   // event): twice the half-width, at most kMaxPairSamplesRecent samples
   const double horizon = recent_.back().t_s - 2.0 * kPairSampleWindowS;

@@ -4,8 +4,8 @@
 // pairs.csv has the pairs at the output rate; these are every check the monitor made in
 // +-kPairSampleWindowS of each event, so a close approach is seen at the rate it was judged.
 
+#include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 namespace mast {
@@ -82,7 +82,24 @@ class PairSampleLog {
   };
   void commit(const PairSample& s);
   void thin(Window& w);
-  std::deque<PairSample> recent_;
+  // the recent samples in time order: a vector read from head (popped at the front by moving
+  // head on, the popped part dropped once it is half the vector), which costs nothing until the
+  // first sample (a run holds one log per monitored pair: a deque allocated ~600 bytes each)
+  struct Recent {
+    std::vector<PairSample> v;
+    std::size_t head = 0;
+    bool empty() const { return head == v.size(); }
+    std::size_t size() const { return v.size() - head; }
+    const PairSample& front() const { return v[head]; }
+    const PairSample& back() const { return v.back(); }
+    std::vector<PairSample>::const_iterator begin() const {
+      return v.begin() + static_cast<std::ptrdiff_t>(head);
+    }
+    std::vector<PairSample>::const_iterator end() const { return v.end(); }
+    void pop_front();
+    void insert_sorted(const PairSample& s);
+  };
+  Recent recent_;
   std::vector<Window> windows_;
   bool thinned_ = false;
   // the newest sample dropped from the history by kMaxPairSamplesRecent, s
