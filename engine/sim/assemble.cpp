@@ -114,6 +114,9 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
                                ? std::numeric_limits<double>::infinity()
                                : std::max(sc.sim.step.coast_dt_s, 1.5 * sc.sim.step.separation_dt_s),
                            tidal);
+  d.clearance.set_gravity(
+      sc.sim.gravity.model == GravityModel::kNone ? 0.0 : sc.sim.gravity.earth.mu_m3ps2,
+      sc.sim.gravity.earth.radius_m);
 
   // the AOCS timelines
   d.aocs = AocsState{};

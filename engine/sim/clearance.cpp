@@ -154,7 +154,9 @@ std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>&
     vel_buf_.resize(k.size());
     free_buf_.resize(k.size());
     for (size_t b = 0; b < k.size(); ++b)
-      pos_buf_[b] = k[b].cog_m, vel_buf_[b] = k[b].vel_mps, free_buf_[b] = k[b].free;
+      pos_buf_[b] = k[b].cog_m, vel_buf_[b] = k[b].vel_mps,
+      free_buf_[b] = !k[b].free ? 0 : k[b].drift_free ? PairSchedule::kDriftFree : 1;
+
     schedule_.set_tidal_rate(tidal_per_s2_);
     schedule_.collect_due(t, pos_buf_, vel_buf_, free_buf_, output_time, due_);
     if (!all_pairs)
@@ -281,31 +283,66 @@ void ClearanceMonitor::schedule_pair(int i, double t, const std::vector<BodyKine
                                 rsum + spec_.near_distance_m, rsum + spec_.threshold_m,
                                 rsum + spec_.sphere_growth_mps * (age_a + age_b)});
   const double dc = p.cog_distance_m, v = (kb.vel_mps - ka.vel_mps).norm();
-  const double e = 2.0 * (schedule_.slack_mps(p.a) + schedule_.slack_mps(p.b));
   const double g2 = 2.0 * spec_.sphere_growth_mps;
-  const double c = v + e + g2;
   const double h = max_step_s_;
-  const double margin = 2.0 * c * h;
-  if (dc > zone + margin) {
-    const double t_next = t + (dc - zone - margin) / c;
-    schedule_.schedule(i, t, t_next, false);
+  // the bounds on how far the relative velocity drifts from the checked one: E over a horizon
+  // (the slacks until a kick; for two bodies moved by gravity alone, the gravity gradient
+  // between them over a few horizons, sim/pair_schedule.hpp); the latest next check wins
+  struct Drift {
+    double e_mps, horizon_s;
+  };
+  Drift drifts[5];
+  int n_drifts = 0;
+  const bool drift_free = ka.drift_free && kb.drift_free;
+  if (drift_free) {
+    const double grad = gradient_per_s2_;
+    for (double horizon : {10.0, 30.0, 100.0, 190.0, 600.0}) {
+      // (within the bound's validity: the pair within kDriftFreeSpan_m of each other)
+      if (grad * horizon * horizon > 0.25) break;
+      const double span = (dc + (v + g2) * horizon) / (1.0 - grad * horizon * horizon);
+      if (span > drift_free_span_m_) break;
+      drifts[n_drifts++] = {grad * span * horizon, horizon};
+    }
+    // (too far apart for the gradient's bound: each body's own gravity bounds the drift)
+    if (n_drifts == 0)
+      for (double horizon : {10.0, 100.0}) drifts[n_drifts++] = {2.0 * gravity_mps2_ * horizon, horizon};
+  } else {
+    drifts[n_drifts++] = {2.0 * (schedule_.slack_mps(p.a) + schedule_.slack_mps(p.b)),
+                          std::numeric_limits<double>::infinity()};
+  }
+  // far: due when it could have come to the zone plus its margin
+  double far_next = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n_drifts; ++k) {
+    const double c = v + drifts[k].e_mps + g2, margin = 2.0 * c * h;
+    if (dc > zone + margin)
+      far_next = std::max(far_next, t + std::min(drifts[k].horizon_s, (dc - zone - margin) / c));
+  }
+  if (far_next > -std::numeric_limits<double>::infinity()) {
+    schedule_.schedule(i, t, far_next, false);
     // no contact before the pair has come near and then crossed its margin
-    p.safe_until_s = std::max(p.safe_until_s, t_next + 2.0 * h);
+    p.safe_until_s = std::max(p.safe_until_s, far_next + 2.0 * h);
     return;
   }
   const double rdot = p.range_rate_mps;
   const bool rising = p.n_samples == 2 && p.sample_m[0] < p.sample_m[1];
-  if (dc - rsum >= spec_.near_distance_m && rdot > e + g2 && rising) {
-    const double tau = dc * (rdot - e - g2) / ((e + g2) * (v + e));
-    double t_next = t + tau - 2.0 * h;
-    // the sphere checks' first time is not skipped
-    const double t_grace = p.t_active_s + spec_.sphere_grace_period_s;
-    if (t < t_grace) t_next = std::min(t_next, t_grace);
-    if (t_next > t) {
-      schedule_.schedule(i, t, t_next, true);
+  if (dc - rsum >= spec_.near_distance_m && rising) {
+    double best = t, best_c = 0.0;
+    for (int k = 0; k < n_drifts; ++k) {
+      const double e = drifts[k].e_mps;
+      if (!(rdot > e + g2)) continue;
+      const double tau =
+          std::min(drifts[k].horizon_s, dc * (rdot - e - g2) / ((e + g2) * (v + e)));
+      double t_next = t + tau - 2.0 * h;
+      // the sphere checks' first time is not skipped
+      const double t_grace = p.t_active_s + spec_.sphere_grace_period_s;
+      if (t < t_grace) t_next = std::min(t_next, t_grace);
+      if (t_next > best) best = t_next, best_c = v + e + g2;
+    }
+    if (best > t) {
+      schedule_.schedule(i, t, best, true);
       // the CoG distance only grows until t_next: no contact before the gap is closed after it
       const double gap = dc - rsum - spec_.threshold_m;
-      p.safe_until_s = std::max(p.safe_until_s, t_next + gap / c);
+      p.safe_until_s = std::max(p.safe_until_s, best + gap / best_c);
       return;
     }
   }

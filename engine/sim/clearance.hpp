@@ -56,6 +56,9 @@ struct BodyKinematics {
   Vec3 rate_eci_radps = Vec3::Zero();
   /// Free (separated, no joint, no actuator, off its rail); the upper stage never is.
   bool free = false;
+  /// Moved by gravity alone (free, on its own clock, no drag, no host load): its pairs with the
+  /// others such are scheduled from the gravity gradient between them (sim/pair_schedule.hpp).
+  bool drift_free = false;
   /// quat, origin_m and rate_eci_radps are filled in (a free body's are filled in by the
   /// monitor's AttitudeFill when a check needs them).
   bool attitude = true;
@@ -176,6 +179,22 @@ class ClearanceMonitor {
     max_step_s_ = max_step_s;
     tidal_per_s2_ = tidal_per_s2;
   }
+  /// The gravity field's bound for the pairs of bodies moved by gravity alone
+  /// (sim/pair_schedule.hpp): mu, m^3/s^2 (0: no gravity), and a radius no body goes below
+  /// (the Earth's: a body below it stops the run), m. reset() keeps the setting.
+  void set_gravity(double mu_m3ps2, double min_radius_m) {
+    // the gradient's norm is at most 2 mu / r^3 (point mass; J2 and J3 add ~0.5 % in LEO) at
+    // any point of the segment between the two bodies; a segment between two points above
+    // radius R and at most 2 R sqrt(1 - 0.9^2) = 0.87 R long stays above 0.9 R
+    const double r = 0.9 * min_radius_m;
+    gradient_per_s2_ = mu_m3ps2 > 0.0 && r > 0.0 ? 3.0 * mu_m3ps2 / (r * r * r) : 0.0;
+    drift_free_span_m_ = mu_m3ps2 > 0.0 ? 0.87 * min_radius_m
+                                        : std::numeric_limits<double>::infinity();
+    // and any body's acceleration is at most mu / R^2 (+1 % for J2, J3)
+    gravity_mps2_ = mu_m3ps2 > 0.0 && min_radius_m > 0.0
+                        ? 1.01 * mu_m3ps2 / (min_radius_m * min_radius_m)
+                        : 0.0;
+  }
   /// Keep each pair's samples (PairState::samples); on by default, reset() keeps the setting.
   void set_record_samples(bool on) { record_samples_ = on; }
   /// Pair checks made so far (the narrow phase runs in some of them).
@@ -223,6 +242,10 @@ class ClearanceMonitor {
   long long pair_checks_ = 0;
   double max_step_s_ = std::numeric_limits<double>::infinity();
   double tidal_per_s2_ = 0.0;
+  // the gravity gradient's bound, 1/s^2, and the pair's span it holds within, m
+  double gradient_per_s2_ = 0.0;
+  double drift_free_span_m_ = std::numeric_limits<double>::infinity();
+  double gravity_mps2_ = 0.0;
   PairSchedule schedule_;
   std::vector<int> due_;
   std::vector<Vec3> pos_buf_, vel_buf_;

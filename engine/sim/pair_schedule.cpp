@@ -53,9 +53,13 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
   for (int i = 0; i < n_; ++i) {
     const size_t s = static_cast<size_t>(i);
     const bool freed = free[s] && !free_prev_[s];
+    // (moved by gravity alone from now on, or no longer: its pairs with the others such are
+    // taken on under the other rule)
+    const bool reclassed = free[s] != free_prev_[s] &&
+                           (free[s] == kDriftFree || free_prev_[s] == kDriftFree);
     free_prev_[s] = free[s];
-    const bool kick =
-        !started_ || freed || (vel[s] - v_ref_[s]).squaredNorm() > slack_[s] * slack_[s];
+    const bool kick = !started_ || freed || reclassed ||
+                      (vel[s] - v_ref_[s]).squaredNorm() > slack_[s] * slack_[s];
     // (a slack grown by a separation, kept for a horizon: given back; the own slack is at
     // least kSlackMin_mps)
     if (!kick && (slack_[s] <= 2.0 * kSlackMin_mps || t - t_kick_[s] < kSlackHorizon_s)) continue;
@@ -68,9 +72,16 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
     t_kick_[s] = t;
     ++kicks_;
     // (a pair is monitored while one of its bodies is free: the others wait for that body's
-    // release, which kicks it)
-    for (int j = 0; j < n_; ++j)
-      if (j != i && (free[s] || free[static_cast<size_t>(j)])) add(pair_index(std::min(i, j), std::max(i, j)));
+    // release, which kicks it; a pair of two bodies moved by gravity alone does not depend on
+    // their slacks, unless one of them has just become such or no longer is)
+    const bool all = !started_ || freed || reclassed;
+    const bool drift_free = free[s] == kDriftFree;
+    for (int j = 0; j < n_; ++j) {
+      const char fj = free[static_cast<size_t>(j)];
+      if (j == i || !(free[s] || fj)) continue;
+      if (!all && drift_free && fj == kDriftFree) continue;
+      add(pair_index(std::min(i, j), std::max(i, j)));
+    }
   }
   started_ = true;
   std::sort(due.begin(), due.end());

@@ -16,6 +16,17 @@
 // one per step; once it has kept within its slack for kSlackHorizon_s, a larger slack than its
 // own is given back (a kick: every pair of it is checked and its reference taken again).
 //
+// Two free bodies moved by gravity alone (on their own clocks, no drag, no host load:
+// kDriftFree) change their relative velocity by the gravity difference between them only,
+// |dv_rel'| <= G |r_b - r_a|, G a bound on the gravity gradient's norm (2 mu / r^3 for a point
+// mass; G = 3 mu / (0.9 R)^3 with R the Earth's radius holds anywhere on a segment up to 0.87 R
+// long between two points above the ground, J2 and J3 included). Their pair does not depend on
+// the bodies' slacks: over a horizon T from a check (G T^2 <= 1/4), the pair stays within
+// D = (d + c0 T) / (1 - G T^2) of each other (c0 = |v_rel| + 2 growth rate), so its relative
+// velocity drifts by at most E = G D T; each of a few horizons (10, 30, 100, 190 s) gives E, and
+// the latest next check any of them allows, at most T ahead, is taken (beyond 0.87 R apart: E =
+// 2 mu / R^2 T, each body's own gravity). A kick of either body does not bring the pair.
+//
 // A pair is in its zone while its CoG distance is within Z (the largest CoG distance at which
 // any of its checks can fire: the report distance, the fly-by distance, the GJK distance, the
 // growing spheres, each with the bounding radii). Three cases at a check at t:
@@ -59,8 +70,14 @@ class PairSchedule {
   int pair_index(int a, int b) const {
     return a * n_ - a * (a + 1) / 2 + (b - a - 1);
   }
+  /// A body's entry in collect_due's `free`: not free (0), free (1), free and moved by gravity
+  /// alone (kDriftFree: on its own clock, no drag, no host load).
+  static constexpr char kDriftFree = 2;
   /// Starts the update at t_s: the pairs due (sorted by index, each once) are put in due_out;
-  /// a body that became free, or whose velocity left its slack, brings every pair of it.
+  /// a body that became free (or kDriftFree, or no longer), or whose velocity left its slack,
+  /// brings every pair of it, but for a kDriftFree body that left its slack its pairs with the
+  /// other kDriftFree bodies (scheduled from the gravity gradient between the two, not from
+  /// their slacks).
   /// Pairs that are not active are included; the caller skips them. At an output time, the
   /// pairs skipped inside their zones are due too.
   void collect_due(double t_s, const std::vector<Vec3>& pos_m, const std::vector<Vec3>& vel_mps,

@@ -114,7 +114,17 @@ void update_clearance(const SimModel& m, SimData& d) {
   k.resize(d.bodies.size());
   // (a free body on its own clock without its attitude: filled in from its clock by the checks
   // that need it, at this update or, for the swept test, at the one before)
-  for (int b = 0; b < n; ++b) k[b] = body_translation_kinematics(d, b);
+  // (a free body moved by gravity alone: on its own clock, no drag, no host load this step)
+  const bool gravity_only = !m.scenario.sim.drag && !m.options.host_driven;
+  for (int b = 0; b < n; ++b) {
+    k[b] = body_translation_kinematics(d, b);
+    if (!gravity_only || !k[b].free) continue;
+    const size_t gi = static_cast<size_t>(d.bodies[b].group);
+    const bool host = gi < d.host_group_loads.size() &&
+                      (!d.host_group_loads[gi].force_eci_n.isZero(0.0) ||
+                       !d.host_group_loads[gi].torque_body_nm.isZero(0.0));
+    k[b].drift_free = !host && on_own_clock(m, d, static_cast<int>(gi)) && d.groups[gi].clock.on;
+  }
   const SimData& cd = d;
   const AttitudeFill fill = [&cd](int b, double t, BodyKinematics& kb) {
     complete_kinematics(cd, b, t, kb);

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -438,4 +440,55 @@ TEST_CASE("the pairs' calendar gives the all-pairs verdicts and minima (rideshar
   auto sc = std::make_shared<Scenario>(*r.scenario);
   sc->payloads.resize(30);
   check_calendar_matches_all_pairs(sc);
+}
+
+TEST_CASE("the pairs' calendar for bodies moved by gravity alone gives the all-pairs verdicts") {
+  // eight free payloads from t = 0 around an upper stage, no drag, J3: pairs on relative-motion
+  // ellipses and along-track drifts (a radial offset of x drifts 1.5 n x along track), so that
+  // they approach, pass within a few metres and recede under the gravity gradient alone; their
+  // pairs are scheduled from the gradient between them, not from the bodies' slacks, and a
+  // kick of either does not bring them (sim/pair_schedule.hpp). The last two start 70 m apart
+  // across the orbit plane at rest relative to each other (beyond the zone: far, closing at
+  // nothing): the gradient alone brings them together, 3 m apart along track, a quarter of an
+  // orbit later; without the gradient's bound their pair would next be due after the run.
+  std::string payloads;
+  const double pos[10][3] = {{0, 0, -20},  {300, 0, 0},   {-250, 8, 15},  {120, -5, -12},
+                             {-60, 30, 4}, {40, 2, 6},    {-180, -3, -9}, {12, 0, 2},
+                             {500, 35, 0}, {503, -35, 0}};
+  const double vel[10][3] = {{0.0, 0, 0},   {0, 0, 0.02},  {0.01, 0, 0}, {-0.005, 0, 0.003},
+                             {0, -0.01, 0}, {0.002, 0, 0}, {0, 0, 0.01}, {0, 0, 0},
+                             {0, 0, 0},     {0, 0, 0}};
+  for (int i = 0; i < 10; ++i) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  R"(%s{"name": "sat_%d", "mass_kg": %d, "moi_kgm2": [0.3, 0.35, 0.25],
+        "shapes": [{"type": "box", "size_m": [0.4, 0.4, 0.5]}],
+        "initial_lvlh": {"pos_m": [%g, %g, %g], "vel_mps": [%g, %g, %g],
+                         "rate_body_dps": [%d, 1, 0.5]}})",
+                  i ? ",\n" : "", i, 10 + i, pos[i][0], pos[i][1], pos[i][2], vel[i][0],
+                  vel[i][1], vel[i][2], i % 3);
+    payloads += buf;
+  }
+  const std::string text = R"({"schema_version": 1, "name": "gravity_only",
+    "simulation": {"t_end_s": 6000, "output_dt_s": 60, "step": {"coast_dt_s": 1.0},
+                   "environment": {"gravity_model": "j3"}},
+    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
+      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
+      "initial": {"orbit": {"altitude_m": 700000, "eccentricity": 0.01,
+                            "inclination_deg": 98, "raan_deg": 0, "arg_latitude_deg": 0},
+                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
+                  "rate_body_dps": [0, 0, 0.2]}},
+    "payloads": [)" + payloads + "]}";
+  const LoadResult r = load_scenario_text(text);
+  for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
+  REQUIRE(r.ok());
+  check_calendar_matches_all_pairs(r.scenario);
+  // the pairs came near (the case is not vacuous): the last two within 5 m of each other
+  Simulation sim(r.scenario);
+  sim.run_to_end();
+  const PairState& p = pair(sim, 9, 10);
+  MESSAGE("the pair brought together by the gradient: " << p.min_surface_m << " m at "
+                                                          << p.t_min_surface_s << " s");
+  CHECK(p.min_surface_m < 5.0);
+  CHECK(p.t_min_surface_s > 1000.0);
 }
