@@ -10,9 +10,26 @@ namespace mast {
 
 Vec3 trans_load_accel(const TransLoads& l, double t, const Vec3& r, const Vec3& v) {
   if (!(l.drag_k_m2pkg > 0.0)) return l.force_per_kg;
-  const double rho = std::max(0.0, l.rho0_kgpm3 + l.rho_slope_kgpm3ps * (t - l.t_rho_s));
+  const double dt = t - l.t_rho_s;
+  const double rho =
+      std::max(0.0, l.rho0_kgpm3 + dt * (l.rho_slope_kgpm3ps + l.rho_curv_kgpm3ps2 * dt));
   const Vec3 v_rel = v - Vec3(0.0, 0.0, l.earth_rate_radps).cross(r);
   return l.force_per_kg - (l.drag_k_m2pkg * rho * v_rel.norm()) * v_rel;
+}
+
+void fit_density(const double ts[3], const double rs[3], int n, TransLoads& l) {
+  l.rho0_kgpm3 = rs[2];
+  l.t_rho_s = ts[2];
+  l.rho_slope_kgpm3ps = l.rho_curv_kgpm3ps2 = 0.0;
+  if (n < 2) return;
+  const double d12 = (rs[2] - rs[1]) / (ts[2] - ts[1]);
+  l.rho_slope_kgpm3ps = d12;
+  if (n < 3) return;
+  const double d01 = (rs[1] - rs[0]) / (ts[1] - ts[0]);
+  const double d012 = (d12 - d01) / (ts[2] - ts[0]);
+  // p(t) = rho2 + d12 (t - t2) + d012 (t - t2)(t - t1), about t2
+  l.rho_slope_kgpm3ps = d12 + d012 * (ts[2] - ts[1]);
+  l.rho_curv_kgpm3ps2 = d012;
 }
 
 namespace {

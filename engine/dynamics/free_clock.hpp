@@ -6,9 +6,9 @@
 // independent (a free body's loads are gravity and drag at its CoG, and a host's), so each has
 // its own steps:
 //  - translation: the Dormand-Prince 8(5,3) pair (dop853_table.hpp) with error control, under
-//    the gravity field, the drag with the density extrapolated linearly over the step from
-//    the samples at the last two step starts, and a held host force; steps of at most
-//    kTransMaxStep_s (kDensitySample_s with drag); between nodes, quintic Hermite on
+//    the gravity field, the drag with the density extrapolated over the step on the quadratic
+//    through the samples at the last three step starts, and a held host force; steps of at most
+//    kTransMaxStep_s (kTransMaxStepDrag_s with drag); between nodes, quintic Hermite on
 //    position, velocity and acceleration at both ends (error at most |x^(6)| h^6 / 46080:
 //    ~1e-8 m at 20 s in LEO), velocity its derivative;
 //  - rotation: Taylor series (free_rotation.hpp), the series itself being the dense output.
@@ -44,6 +44,8 @@ struct TransLoads {
   Vec3 force_per_kg = Vec3::Zero();
   double drag_k_m2pkg = 0.0;  // 1/2 c_D S / m (0: no drag)
   double rho0_kgpm3 = 0.0, t_rho_s = 0.0, rho_slope_kgpm3ps = 0.0;
+  /// rho(t) += curvature (t - t_rho)^2 (the quadratic through the last three samples).
+  double rho_curv_kgpm3ps2 = 0.0;
   double earth_rate_radps = 0.0;
 };
 
@@ -52,6 +54,16 @@ struct TransLoads {
 constexpr double kTransTol_m = 1e-8;
 constexpr double kTransTol_mps = 1e-11;
 constexpr double kTransMaxStep_s = 20.0;
+/// The longest step with drag, s: the density is sampled at each step start and extrapolated
+/// over the step on the quadratic through the last three samples (relative error ~(h / tau)^3
+/// for a density varying on a time scale tau: 2.5e-4 for 20 s steps and tau = 318 s, a third
+/// harmonic of the orbit, against ~1e-3 for the line through two samples 10 s apart).
+constexpr double kTransMaxStepDrag_s = 20.0;
+
+/// The density over a step from the samples at the last n (1 to 3) step starts (t_s, rho; the
+/// newest, the step's start, last): the quadratic through three (Newton's form about the
+/// newest), the line through two, the constant; sets rho0, t_rho, slope and curvature of l.
+void fit_density(const double t_s[3], const double rho_kgpm3[3], int n, TransLoads& l);
 
 /// The specific force of `loads` at (t, r, v) but gravity, m/s^2.
 Vec3 trans_load_accel(const TransLoads& loads, double t_s, const Vec3& r, const Vec3& v);
@@ -91,7 +103,7 @@ struct FreeClock {
   double keep_from_s = -std::numeric_limits<double>::infinity();
   double h_next_s = 1.0;
   int rho_n = 0;
-  double rho_t_s[2] = {0.0, 0.0}, rho_kgpm3[2] = {0.0, 0.0};
+  double rho_t_s[3] = {0.0, 0.0, 0.0}, rho_kgpm3[3] = {0.0, 0.0, 0.0};
   Vec3 drag_eci_n = Vec3::Zero();
 };
 

@@ -44,7 +44,8 @@ RigidState relative_state(const FreeNode& n, const Vec3& ref_pos, const Vec3& re
 }
 
 // the loads of the translation step from (t, r, v): the host's force per kg and the drag with
-// a new density sample there, extrapolated linearly over the step from the sample before
+// a new density sample there, extrapolated over the step on the quadratic through it and the
+// samples at the two step starts before
 TransLoads trans_loads(const SimModel& m, Group& g, double t, const Vec3& r, const Vec3& v,
                        const Vec3& host_force_eci_n) {
   FreeClock& c = g.clock;
@@ -54,19 +55,17 @@ TransLoads trans_loads(const SimModel& m, Group& g, double t, const Vec3& r, con
   const Scenario& sc = m.scenario;
   if (!sc.sim.drag) return l;
   const double rho = density_kgpm3(sc.sim.atmosphere, r, t);
-  if (c.rho_n == 0 || t > c.rho_t_s[1]) {
-    c.rho_t_s[0] = c.rho_t_s[1];
-    c.rho_kgpm3[0] = c.rho_kgpm3[1];
-    c.rho_n = std::min(c.rho_n + 1, 2);
+  // (the samples at the last three step starts, the newest last; a step taken again from the
+  // same start replaces its sample)
+  if (c.rho_n == 0 || t > c.rho_t_s[2]) {
+    for (int k = 0; k < 2; ++k) c.rho_t_s[k] = c.rho_t_s[k + 1], c.rho_kgpm3[k] = c.rho_kgpm3[k + 1];
+    c.rho_n = std::min(c.rho_n + 1, 3);
   }
-  c.rho_t_s[1] = t;
-  c.rho_kgpm3[1] = rho;
+  c.rho_t_s[2] = t;
+  c.rho_kgpm3[2] = rho;
   const DragProperties& dp = sc.payloads[static_cast<size_t>(g.members.front() - 1)].drag;
   l.drag_k_m2pkg = 0.5 * dp.cd * dp.area_m2 / g.inertial.mass_kg;
-  l.rho0_kgpm3 = rho;
-  l.t_rho_s = t;
-  if (c.rho_n == 2)
-    l.rho_slope_kgpm3ps = (rho - c.rho_kgpm3[0]) / (t - c.rho_t_s[0]);
+  fit_density(c.rho_t_s, c.rho_kgpm3, c.rho_n, l);
   l.earth_rate_radps = sc.sim.gravity.earth.rotation_rate_radps;
   c.drag_eci_n = g.inertial.mass_kg * (trans_load_accel(l, t, r, v) - l.force_per_kg);
   return l;
@@ -80,7 +79,7 @@ void translation_steps(const SimModel& m, SimData& d, Group& g, double t1, doubl
   const GravityField& grav = m.scenario.sim.gravity;
   const bool drag = m.scenario.sim.drag;
   const bool held = !host_force_eci_n.isZero(0.0);
-  const double cap = drag ? std::min(kTransMaxStep_s, kDensitySample_s) : kTransMaxStep_s;
+  const double cap = drag ? kTransMaxStepDrag_s : kTransMaxStep_s;
   while (c.tr.t1_s < t1) {
     const TransInterval& e = c.tr;
     const TransLoads l = trans_loads(m, g, e.t1_s, e.r1, e.v1, host_force_eci_n);
@@ -155,11 +154,12 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
     const FreeNode n = free_clock_state(c, t0);
     const double h_next = c.h_next_s;
     const int rho_n = c.rho_n;
-    const double rt[2] = {c.rho_t_s[0], c.rho_t_s[1]}, rr[2] = {c.rho_kgpm3[0], c.rho_kgpm3[1]};
+    double rt[3], rr[3];
+    for (int k = 0; k < 3; ++k) rt[k] = c.rho_t_s[k], rr[k] = c.rho_kgpm3[k];
     free_clock_restart(c, n, m.scenario.sim.gravity);
     c.h_next_s = h_next;
     c.rho_n = rho_n;
-    c.rho_t_s[0] = rt[0], c.rho_t_s[1] = rt[1], c.rho_kgpm3[0] = rr[0], c.rho_kgpm3[1] = rr[1];
+    for (int k = 0; k < 3; ++k) c.rho_t_s[k] = rt[k], c.rho_kgpm3[k] = rr[k];
     translation_steps(m, d, g, t1, t1, host.force_eci_n);
     rotation_steps(m, d, g, t1, t1, n.quat_body_to_eci.conjugate() * host.torque_body_nm);
   }

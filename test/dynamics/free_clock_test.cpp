@@ -331,3 +331,27 @@ TEST_CASE("free clock: ends of the steps exactly; coverage over both tracks") {
   CHECK(b.vel_eci_mps == tr.v1);
   CHECK(a.rate_body_radps == n0.rate_body_radps);
 }
+
+TEST_CASE("free clock: the density over a drag step, from the samples at the last step starts") {
+  // three samples of a quadratic density (as along an orbit, over a minute): the fit gives it
+  // back anywhere in the step ahead (to rounding); two samples give the line; one the constant
+  const auto rho = [](double t) { return 3e-12 + 2e-15 * (t - 100.0) - 7e-18 * (t - 100.0) * (t - 100.0); };
+  const double ts[3] = {103.0, 121.0, 140.5};
+  const double rs[3] = {rho(ts[0]), rho(ts[1]), rho(ts[2])};
+  TransLoads l;
+  l.drag_k_m2pkg = 0.01;
+  const Vec3 r(7.0e6, 0, 0), v(0, 7500.0, 0);
+  // the density trans_load_accel used: its drag -k rho |v| v over k |v| v (no Earth rotation)
+  const auto density_at = [&](double t) {
+    return -trans_load_accel(l, t, r, v).y() / (l.drag_k_m2pkg * v.norm() * v.y());
+  };
+  fit_density(ts, rs, 3, l);
+  for (double t : {140.5, 145.0, 150.25, 160.5})
+    CHECK(density_at(t) == doctest::Approx(rho(t)).epsilon(1e-12));
+  fit_density(ts, rs, 2, l);
+  const double line = rs[2] + (rs[2] - rs[1]) / (ts[2] - ts[1]) * (150.0 - ts[2]);
+  CHECK(density_at(150.0) == doctest::Approx(line).epsilon(1e-12));
+  CHECK(std::abs(density_at(150.0) - rho(150.0)) > 1e-16);  // (the line is not the quadratic)
+  fit_density(ts, rs, 1, l);
+  CHECK(density_at(150.0) == doctest::Approx(rs[2]).epsilon(1e-14));
+}
