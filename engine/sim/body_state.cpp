@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace mast {
 
@@ -81,22 +82,51 @@ void complete_group_states(const SimData& d) {
 }
 
 BodyKinematics body_translation_kinematics(const SimData& d, int b) {
-  const Group& g = d.groups[static_cast<size_t>(d.bodies[b].group)];
-  if (std::isnan(g.attitude_due_s)) return body_kinematics(d, b, g.state);
-  // a free body alone in its group: its CoG is the group's
+  const BodySlot& slot = d.bodies[b];
+  const Group& g = d.groups[static_cast<size_t>(slot.group)];
   BodyKinematics k;
-  k.cog_m = g.state.pos_m;
-  k.vel_mps = g.state.vel_mps;
   k.attitude = false;
   k.free = b != 0 && d.payloads[b].phase == PayloadPhase::kFree;
   k.t_free_s = b == 0 ? 0.0 : d.payloads[b].result.t_free_s;
+  if (!slot.alone) {
+    // a body riding in a group (a payload on the upper composite): its CoG's motion with the
+    // group's, as body_state_from has it; its attitude from the group's when asked for
+    const RigidState& gs = group_state(d, slot.group);
+    const Vec3 cog_in_group =
+        slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;
+    const Vec3 arm = gs.quat_body_to_eci * (cog_in_group - g.mass.cog_body_m);
+    k.cog_m = gs.pos_m + arm;
+    k.vel_mps = gs.vel_mps + (gs.quat_body_to_eci * gs.rate_body_radps).cross(arm);
+    k.group = slot.group;
+    k.in_group_quat = slot.in_group.quat_child_to_parent;
+    return k;
+  }
+  if (std::isnan(g.attitude_due_s)) return body_kinematics(d, b, g.state);
+  // a free body alone in its group: its CoG is the group's, its attitude from its clock
+  k.cog_m = g.state.pos_m;
+  k.vel_mps = g.state.vel_mps;
   return k;
 }
 
 void complete_kinematics(const SimData& d, int b, double t, BodyKinematics& k) {
-  const Group& g = d.groups[static_cast<size_t>(d.bodies[b].group)];
   Vec3 rate_body;
-  free_clock_attitude(g.clock, t, k.quat, rate_body);
+  if (k.group >= 0) {
+    // a riding body: its group's attitude at t, now or at the step's start (the update before)
+    const RigidState* gs = nullptr;
+    const StepRecord& rec = d.step_record;
+    if (t == d.t_s)
+      gs = &group_state(d, k.group);
+    else if (t == rec.t0_s && static_cast<size_t>(k.group) < rec.start_states.size() &&
+             static_cast<size_t>(b) < rec.body_group.size() && rec.body_group[b] == k.group)
+      gs = &rec.start_states[static_cast<size_t>(k.group)];
+    if (gs == nullptr)
+      throw std::logic_error("clearance: a riding body's attitude asked for at a time not kept");
+    k.quat = gs->quat_body_to_eci * k.in_group_quat;
+    rate_body = k.in_group_quat.conjugate() * gs->rate_body_radps;
+  } else {
+    const Group& g = d.groups[static_cast<size_t>(d.bodies[b].group)];
+    free_clock_attitude(g.clock, t, k.quat, rate_body);
+  }
   k.origin_m = k.cog_m - k.quat * d.bodies[b].own_mass.cog_body_m;
   k.rate_eci_radps = k.quat * rate_body;
   k.attitude = true;

@@ -59,6 +59,10 @@ struct BodyKinematics {
   /// Moved by gravity alone (free, on its own clock, no drag, no host load): its pairs with the
   /// others such are scheduled from the gravity gradient between them (sim/pair_schedule.hpp).
   bool drift_free = false;
+  /// A body riding in a group (the upper composite's payloads) whose attitude is left out: the
+  /// group and the body's orientation in it (else -1).
+  int group = -1;
+  Quat in_group_quat = Quat::Identity();
   /// quat, origin_m and rate_eci_radps are filled in (a free body's are filled in by the
   /// monitor's AttitudeFill when a check needs them).
   bool attitude = true;
