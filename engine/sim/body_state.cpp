@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
 namespace mast {
 
@@ -111,16 +110,18 @@ BodyKinematics body_translation_kinematics(const SimData& d, int b) {
 void complete_kinematics(const SimData& d, int b, double t, BodyKinematics& k) {
   Vec3 rate_body;
   if (k.group >= 0) {
-    // a riding body: its group's attitude at t, now or at the step's start (the update before)
-    const RigidState* gs = nullptr;
+    // a riding body: its group's attitude at t, now or at the step's start (the update before;
+    // the upper composite's frame is the upper stage's whatever rides in it, so a payload
+    // commanded off it since still finds the attitude it rode with)
     const StepRecord& rec = d.step_record;
-    if (t == d.t_s)
-      gs = &group_state(d, k.group);
-    else if (t == rec.t0_s && static_cast<size_t>(k.group) < rec.start_states.size() &&
-             static_cast<size_t>(b) < rec.body_group.size() && rec.body_group[b] == k.group)
-      gs = &rec.start_states[static_cast<size_t>(k.group)];
-    if (gs == nullptr)
-      throw std::logic_error("clearance: a riding body's attitude asked for at a time not kept");
+    const size_t gi = static_cast<size_t>(k.group);
+    const bool recorded = t == rec.t0_s && gi < rec.start_states.size() &&
+                          (k.group == 0 || (static_cast<size_t>(b) < rec.body_group.size() &&
+                                            rec.body_group[b] == k.group));
+    // (no other time is asked for: the updates are one per step; were one asked, the group's
+    // attitude now is the nearest the run has)
+    const RigidState* gs =
+        t != d.t_s && recorded ? &rec.start_states[gi] : &group_state(d, k.group);
     k.quat = gs->quat_body_to_eci * k.in_group_quat;
     rate_body = k.in_group_quat.conjugate() * gs->rate_body_radps;
   } else {

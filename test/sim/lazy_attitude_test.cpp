@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -146,4 +147,34 @@ TEST_CASE("a Simulation's calls that step leave no attitude to compute: a query 
   sim.run_to_end();
   CHECK(settled());
   CHECK(sim.finished());
+}
+
+TEST_CASE("a payload commanded off the composite between steps, next to one just freed") {
+  // vega_ssms: just after each of the first three payloads becomes free, every payload still
+  // riding on the composite is commanded off it between two steps (its kinematics at the update
+  // before were taken without the attitude, as a riding body's; a swept test would ask for it
+  // from the step record, which then holds the body in another group: the composite's frame
+  // serves): every such run goes on for 30 s more
+  auto base = test::load_shipped("vega_ssms.json");
+  auto sc = std::make_shared<Scenario>(*base);
+  sc->sim.t_end_s = 2900.0;
+  Simulation probe(sc);
+  probe.run_to_end();
+  std::vector<double> t_free;
+  for (const SeparationResult& r : probe.data().separation_results) t_free.push_back(r.t_free_s);
+  REQUIRE(t_free.size() >= 3);
+  std::sort(t_free.begin(), t_free.end());
+  int commanded = 0, swept = 0;
+  for (size_t k = 0; k < 3; ++k)
+    for (double dt : {0.002, 0.3}) {
+      Simulation sim(sc);
+      sim.advance_to(t_free[k] + dt);
+      for (int b = 1; b < sim.body_count(); ++b) commanded += sim.command_separation(b) ? 1 : 0;
+      const long long before = sim.clearance().swept_tests();
+      CHECK_NOTHROW(sim.advance_to(t_free[k] + dt + 30.0));
+      swept += static_cast<int>(sim.clearance().swept_tests() - before);
+      CHECK(sim.time_s() == doctest::Approx(t_free[k] + dt + 30.0));
+    }
+  MESSAGE(commanded << " payloads commanded off, " << swept << " swept tests after");
+  CHECK(commanded > 0);
 }
