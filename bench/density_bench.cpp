@@ -4,7 +4,8 @@
 // day of year changes at most once.
 #include "density_bench.hpp"
 
-#include <time.h>
+#include "bench_clock.hpp"
+
 
 #include <algorithm>
 #include <cmath>
@@ -18,12 +19,6 @@
 namespace mast::bench {
 
 namespace {
-
-double cpu_s() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 struct Sample {
   Vec3 pos_eci_m;

@@ -6,7 +6,8 @@
 // contacts, GJK's slow case; the apart set (0.05 to 5 m) is the clearance monitor's usual one.
 #include "distance_bench.hpp"
 
-#include <time.h>
+#include "bench_clock.hpp"
+
 
 #include <algorithm>
 #include <cmath>
@@ -20,12 +21,6 @@
 namespace mast::bench {
 
 namespace {
-
-double cpu_s() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 struct Rng {
   std::mt19937_64 gen{1616};

@@ -1,6 +1,7 @@
 #include "rideshare_bench.hpp"
 
-#include <time.h>
+#include "bench_clock.hpp"
+
 
 #include <algorithm>
 #include <cmath>
@@ -19,12 +20,6 @@ namespace mast::bench {
 namespace {
 
 using ojson = nlohmann::ordered_json;
-
-double cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

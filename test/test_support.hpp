@@ -3,7 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <cstdlib>
 #include <string>
@@ -36,6 +38,30 @@ inline OrbitalElements table4_elements() {
   el.inclination_rad = 98.696 * kDegToRad;
   return el;
 }
+
+/// Deterministic random numbers for the tests (a seed each): uniform in [0, 1) from the top 53
+/// bits, a uniform unit vector and a uniform rotation (rejection in the ball).
+struct Rng {
+  std::mt19937_64 gen;
+  explicit Rng(std::uint64_t seed) : gen(seed) {}
+  double uniform() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  Vec3 unit() {
+    while (true) {
+      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      if (v.squaredNorm() > 1e-4 && v.squaredNorm() <= 1.0) return v.normalized();
+    }
+  }
+  Quat rotation() {
+    while (true) {
+      const Eigen::Vector4d q(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+      if (q.squaredNorm() > 1e-4 && q.squaredNorm() <= 1.0) {
+        const Eigen::Vector4d u = q.normalized();
+        return Quat(u[0], u[1], u[2], u[3]);
+      }
+    }
+  }
+};
 
 /// A box of the given edge lengths, centred on pos_m (shape frame = body frame), m.
 inline Shape box(const Vec3& size_m, const Vec3& pos_m = Vec3::Zero()) {

@@ -49,20 +49,35 @@ Vec3 world_point_velocity(const Group& g, const Vec3& p) {
   return g.state.vel_mps + (g.state.quat_body_to_eci * g.state.rate_body_radps).cross(arm);
 }
 
+namespace {
+
+// a body riding in a group whose state is gs: its CoG's position and velocity
+void riding_cog(const SimData& d, const BodySlot& slot, const RigidState& gs, Vec3& pos_m,
+                Vec3& vel_mps) {
+  const Group& g = d.groups[slot.group];
+  const Vec3 cog_in_group =
+      slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;
+  const Vec3 arm = gs.quat_body_to_eci * (cog_in_group - g.mass.cog_body_m);
+  pos_m = gs.pos_m + arm;
+  vel_mps = gs.vel_mps + (gs.quat_body_to_eci * gs.rate_body_radps).cross(arm);
+}
+
+// ... and its attitude, its frame turned by in_group from the group's
+void riding_attitude(const Quat& in_group, const RigidState& gs, Quat& q, Vec3& rate_body_radps) {
+  q = gs.quat_body_to_eci * in_group;
+  rate_body_radps = in_group.conjugate() * gs.rate_body_radps;
+}
+
+}  // namespace
+
 RigidState body_state_from(const SimData& d, int b, const RigidState& gs) {
   const BodySlot& slot = d.bodies[b];
   // a free body: its frame and CoG are its group's (the general case below gives the same to
   // the last bit or so: its CoG offset in the group is (m c) / m - c)
   if (slot.alone) return gs;
-  const Group& g = d.groups[slot.group];
-  const Vec3 cog_in_group =
-      slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;
-  const Vec3 arm = gs.quat_body_to_eci * (cog_in_group - g.mass.cog_body_m);
   RigidState s;
-  s.pos_m = gs.pos_m + arm;
-  s.vel_mps = gs.vel_mps + (gs.quat_body_to_eci * gs.rate_body_radps).cross(arm);
-  s.quat_body_to_eci = gs.quat_body_to_eci * slot.in_group.quat_child_to_parent;
-  s.rate_body_radps = slot.in_group.quat_child_to_parent.conjugate() * gs.rate_body_radps;
+  riding_cog(d, slot, gs, s.pos_m, s.vel_mps);
+  riding_attitude(slot.in_group.quat_child_to_parent, gs, s.quat_body_to_eci, s.rate_body_radps);
   return s;
 }
 
@@ -90,12 +105,7 @@ BodyKinematics body_translation_kinematics(const SimData& d, int b) {
   if (!slot.alone) {
     // a body riding in a group (a payload on the upper composite): its CoG's motion with the
     // group's, as body_state_from has it; its attitude from the group's when asked for
-    const RigidState& gs = group_state(d, slot.group);
-    const Vec3 cog_in_group =
-        slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;
-    const Vec3 arm = gs.quat_body_to_eci * (cog_in_group - g.mass.cog_body_m);
-    k.cog_m = gs.pos_m + arm;
-    k.vel_mps = gs.vel_mps + (gs.quat_body_to_eci * gs.rate_body_radps).cross(arm);
+    riding_cog(d, slot, group_state(d, slot.group), k.cog_m, k.vel_mps);
     k.group = slot.group;
     k.in_group_quat = slot.in_group.quat_child_to_parent;
     return k;
@@ -122,8 +132,7 @@ void complete_kinematics(const SimData& d, int b, double t, BodyKinematics& k) {
     // attitude now is the nearest the run has)
     const RigidState* gs =
         t != d.t_s && recorded ? &rec.start_states[gi] : &group_state(d, k.group);
-    k.quat = gs->quat_body_to_eci * k.in_group_quat;
-    rate_body = k.in_group_quat.conjugate() * gs->rate_body_radps;
+    riding_attitude(k.in_group_quat, *gs, k.quat, rate_body);
   } else {
     const Group& g = d.groups[static_cast<size_t>(d.bodies[b].group)];
     free_clock_attitude(g.clock, t, k.quat, rate_body);

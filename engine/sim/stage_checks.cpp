@@ -14,6 +14,20 @@
 namespace mast {
 
 
+void check_rotation(const std::string& who, double t_s, bool quat_finite,
+                    const Vec3& rate_body_radps) {
+  const bool finite = quat_finite && rate_body_radps.allFinite();
+  if (finite && rate_body_radps.norm() <= kRunawayRate_radps) return;
+  // (the message only when a check fails: this runs every step)
+  std::ostringstream what;
+  if (!finite)
+    what << "non-finite state of " << who << " at t = " << t_s << " s";
+  else
+    what << "runaway body rate of " << who << " at t = " << t_s << " s: "
+         << rate_body_radps.norm() << " rad/s (limit " << kRunawayRate_radps << " rad/s)";
+  throw NumericalFailure(who, t_s, what.str());
+}
+
 void check_state(const SimModel& m, const SimData& d, double t_s) {
   // runs every step: the message is built only when a check fails
   auto fail = [t_s](const std::string& who, const auto&... parts) {
@@ -39,9 +53,7 @@ void check_state(const SimModel& m, const SimData& d, double t_s) {
     if (s.vel_mps.norm() > kRunawayVel_mps)
       fail(who, "runaway velocity of ", who, " at t = ", t_s, " s: ", s.vel_mps.norm(),
            " m/s relative to the reference point (limit ", kRunawayVel_mps, " m/s)");
-    if (attitude && s.rate_body_radps.norm() > kRunawayRate_radps)
-      fail(who, "runaway body rate of ", who, " at t = ", t_s, " s: ", s.rate_body_radps.norm(),
-           " rad/s (limit ", kRunawayRate_radps, " rad/s)");
+    if (attitude) check_rotation(who, t_s, true, s.rate_body_radps);
     check_above_ground(who, t_s, ref.pos_m + s.pos_m, m.scenario.sim.gravity.earth);
   }
   if (!ref.pos_m.allFinite() || !ref.vel_mps.allFinite() ||

@@ -9,10 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include <sstream>
 #include <string>
 
-#include "core/errors.hpp"
 #include "environment/atmosphere.hpp"
 #include "sim/body_state.hpp"
 
@@ -21,18 +19,6 @@
 namespace mast {
 
 namespace {
-
-std::string rotation_failure(const SimModel& m, const Group& g, double t, const Vec4& q,
-                             const Vec3& w) {
-  std::ostringstream what;
-  const std::string& who = body_name(m.scenario, g.members.front());
-  if (!q.allFinite() || !w.allFinite())
-    what << "non-finite state of " << who << " at t = " << t << " s";
-  else
-    what << "runaway body rate of " << who << " at t = " << t << " s: " << w.norm()
-         << " rad/s (limit " << kRunawayRate_radps << " rad/s)";
-  return what.str();
-}
 
 RigidState relative_state(const FreeNode& n, const Vec3& ref_pos, const Vec3& ref_vel) {
   RigidState s;
@@ -115,9 +101,7 @@ void rotation_steps(const SimModel& m, SimData& d, Group& g, double t1, double t
     rot_state(c.rot, c.rot.t1_s, q, w);
     // a non-finite or runaway rotation is caught at the clock's nodes (its attitude between
     // them is computed only when asked for)
-    if (!q.allFinite() || !w.allFinite() || w.norm() > kRunawayRate_radps)
-      throw NumericalFailure(body_name(m.scenario, g.members.front()), c.rot.t1_s,
-                             rotation_failure(m, g, c.rot.t1_s, q, w));
+    check_rotation(body_name(m.scenario, g.members.front()), c.rot.t1_s, q.allFinite(), w);
     RotInterval next;
     rot_series(c.rot.t1_s, q, w, g.inertial, torque_body,
                std::min(kRotMaxStep_s, t_stop - c.rot.t1_s), next);

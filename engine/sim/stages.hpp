@@ -118,6 +118,10 @@ void update_clearance(const SimModel& m, SimData& d);
 constexpr double kRunawayPos_m = 1e9;
 constexpr double kRunawayVel_mps = 1e5;
 constexpr double kRunawayRate_radps = 1e4;
+/// Throws NumericalFailure for a non-finite attitude (quat_finite false, or the rate) or a
+/// runaway body rate of body `who` at t_s.
+void check_rotation(const std::string& who, double t_s, bool quat_finite,
+                    const Vec3& rate_body_radps);
 /// Throws NumericalFailure for a non-finite or runaway state at t_s.
 void check_state(const SimModel& m, const SimData& d, double t_s);
 /// Re-centres the relative frame on the upper composite when it has drifted far (not while

@@ -16,18 +16,13 @@
 #include "environment/atmosphere.hpp"
 #include "environment/msis_density.hpp"
 #include "environment/nrlmsise00.hpp"
+#include "test_support.hpp"
 
 using namespace mast;
 
 namespace {
 
-struct Rng {
-  std::mt19937_64 gen;
-  explicit Rng(std::uint64_t seed) : gen(seed) {}
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(gen() >> 11) * 0x1.0p-53);
-  }
-};
+using test::Rng;
 
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;

@@ -199,25 +199,8 @@ void check_pair(const char* name, const PlacedShape& a, const PlacedShape& b, do
 }
 
 // a deterministic uniform number in [0, 1)
-struct Rng {
-  std::mt19937_64 gen{20240611};
-  double uniform() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  Vec3 unit() {
-    while (true) {
-      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (v.squaredNorm() > 1e-4 && v.squaredNorm() <= 1.0) return v.normalized();
-    }
-  }
-  Quat rotation() {
-    while (true) {
-      const Eigen::Vector4d q(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (q.squaredNorm() > 1e-4 && q.squaredNorm() <= 1.0) {
-        const Eigen::Vector4d n = q.normalized();
-        return Quat(n[0], n[1], n[2], n[3]);
-      }
-    }
-  }
+struct Rng : test::Rng {
+  Rng() : test::Rng(20240611) {}
   Shape primitive() {
     switch (gen() % 6) {
       case 0:

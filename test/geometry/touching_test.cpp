@@ -33,26 +33,9 @@ using mast::test::sphere;
 
 namespace {
 
-struct Rng {
-  std::mt19937_64 gen{16016};
-  double uniform() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+struct Rng : test::Rng {
+  Rng() : test::Rng(16016) {}
   double sign() { return (gen() & 1) ? 1.0 : -1.0; }
-  Vec3 unit() {
-    while (true) {
-      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (v.squaredNorm() > 1e-4 && v.squaredNorm() <= 1.0) return v.normalized();
-    }
-  }
-  Quat rotation() {
-    while (true) {
-      const Eigen::Vector4d q(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      if (q.squaredNorm() > 1e-4 && q.squaredNorm() <= 1.0) {
-        const Eigen::Vector4d u = q.normalized();
-        return Quat(u[0], u[1], u[2], u[3]);
-      }
-    }
-  }
   // an angle in [0, pi/2], the ends themselves one time in ten each
   double quarter() {
     const double c = uniform();
