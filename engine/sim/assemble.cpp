@@ -42,6 +42,7 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
   // the upper stage's own mass includes its modules and dispensers
   d.bodies[0].own_mass = upper_stage_mass(sc);
   for (size_t i = 0; i < sc.payloads.size(); ++i) d.bodies[i + 1].own_mass = sc.payloads[i].mass;
+  for (BodySlot& slot : d.bodies) set_placement(slot, slot.in_group);
 
   // the reference point starts on the upper composite's CoG
   const CartesianState& us0 = sc.upper_stage.initial_eci;
@@ -58,7 +59,7 @@ void assemble(const SimModel& m, SimData& d, OdeWorld& w) {
     const PayloadSpec& p = sc.payloads[i];
     if (!p.attachment) continue;
     const int b = static_cast<int>(i) + 1;
-    d.bodies[b].in_group = attached_placement(*p.attachment);
+    set_placement(d.bodies[b], attached_placement(*p.attachment));
     composite.members.push_back(b);
     d.payloads[b].phase = PayloadPhase::kComposite;
     const double t_sep = p.separation.t_sep_s;

@@ -51,15 +51,19 @@ Vec3 world_point_velocity(const Group& g, const Vec3& p) {
 
 namespace {
 
-// a body riding in a group whose state is gs: its CoG's position and velocity
+// a body riding in a group whose state is gs (angular velocity w_eci, ECI axes): its CoG's
+// position and velocity
+void riding_cog(const SimData& d, const BodySlot& slot, const RigidState& gs, const Vec3& w_eci,
+                Vec3& pos_m, Vec3& vel_mps) {
+  const Group& g = d.groups[slot.group];
+  const Vec3 arm = gs.quat_body_to_eci * (slot.cog_in_group_m - g.mass.cog_body_m);
+  pos_m = gs.pos_m + arm;
+  vel_mps = gs.vel_mps + w_eci.cross(arm);
+}
+
 void riding_cog(const SimData& d, const BodySlot& slot, const RigidState& gs, Vec3& pos_m,
                 Vec3& vel_mps) {
-  const Group& g = d.groups[slot.group];
-  const Vec3 cog_in_group =
-      slot.in_group.pos_m + slot.in_group.quat_child_to_parent * slot.own_mass.cog_body_m;
-  const Vec3 arm = gs.quat_body_to_eci * (cog_in_group - g.mass.cog_body_m);
-  pos_m = gs.pos_m + arm;
-  vel_mps = gs.vel_mps + (gs.quat_body_to_eci * gs.rate_body_radps).cross(arm);
+  riding_cog(d, slot, gs, gs.quat_body_to_eci * gs.rate_body_radps, pos_m, vel_mps);
 }
 
 // ... and its attitude, its frame turned by in_group from the group's
@@ -95,7 +99,14 @@ void complete_group_states(const SimData& d) {
   for (size_t i = 0; i < d.groups.size(); ++i) group_state(d, static_cast<int>(i));
 }
 
-BodyKinematics body_translation_kinematics(const SimData& d, int b) {
+void set_placement(BodySlot& slot, const Placement& p) {
+  slot.in_group = p;
+  slot.cog_in_group_m = p.pos_m + p.quat_child_to_parent * slot.own_mass.cog_body_m;
+}
+
+namespace {
+
+BodyKinematics translation_kinematics(const SimData& d, int b, const Vec3* group_rate_eci) {
   const BodySlot& slot = d.bodies[b];
   const Group& g = d.groups[static_cast<size_t>(slot.group)];
   BodyKinematics k;
@@ -105,7 +116,11 @@ BodyKinematics body_translation_kinematics(const SimData& d, int b) {
   if (!slot.alone) {
     // a body riding in a group (a payload on the upper composite): its CoG's motion with the
     // group's, as body_state_from has it; its attitude from the group's when asked for
-    riding_cog(d, slot, group_state(d, slot.group), k.cog_m, k.vel_mps);
+    const RigidState& gs = group_state(d, slot.group);
+    if (group_rate_eci != nullptr)
+      riding_cog(d, slot, gs, *group_rate_eci, k.cog_m, k.vel_mps);
+    else
+      riding_cog(d, slot, gs, k.cog_m, k.vel_mps);
     k.group = slot.group;
     k.in_group_quat = slot.in_group.quat_child_to_parent;
     return k;
@@ -115,6 +130,16 @@ BodyKinematics body_translation_kinematics(const SimData& d, int b) {
   k.cog_m = g.state.pos_m;
   k.vel_mps = g.state.vel_mps;
   return k;
+}
+
+}  // namespace
+
+BodyKinematics body_translation_kinematics(const SimData& d, int b) {
+  return translation_kinematics(d, b, nullptr);
+}
+
+BodyKinematics body_translation_kinematics(const SimData& d, int b, const Vec3& group_rate_eci) {
+  return translation_kinematics(d, b, &group_rate_eci);
 }
 
 void complete_kinematics(const SimData& d, int b, double t, BodyKinematics& k) {

@@ -171,7 +171,8 @@ std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>&
       if (!(again && p.active && p.t_checked_s == t))
         check_pair(i, t, k, refine, ref_pos, swept_ok, touched);
     }
-  k_prev_ = k;
+  // (k is the caller's to refill: it takes the previous call's bodies in exchange)
+  k_prev_.swap(k);
   t_prev_s_ = t;
   have_prev_ = true;
   fill_ = nullptr;

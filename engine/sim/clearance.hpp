@@ -168,7 +168,8 @@ class ClearanceMonitor {
                           bool all_pairs = false, bool output_time = false);
   /// The same with bodies whose attitude is left out (BodyKinematics::attitude false): fill
   /// gives it when a check needs it (in k, and in the bodies kept for the next call's swept
-  /// test).
+  /// test). k is kept for the next call's swept test by exchange: on return it holds the
+  /// bodies of the call before (or nothing), for the caller to refill.
   std::vector<int> update(double t_s, std::vector<BodyKinematics>& k, const AttitudeFill& fill,
                           const FlybyRefiner& refine, const Vec3& ref_pos_eci_m, bool all_pairs,
                           bool output_time);

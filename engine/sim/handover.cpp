@@ -70,7 +70,7 @@ int split_from_group(const SimModel& m, SimData& d, OdeWorld& w, int b) {
   Group g;
   g.members.push_back(b);
   d.bodies[b].group = static_cast<int>(d.groups.size());
-  d.bodies[b].in_group = Placement{};
+  set_placement(d.bodies[b], Placement{});
   d.bodies[b].alone = true;
   recompute_group_mass(d, g);
   // the group frame is the body frame; the group CoG is the body CoG

@@ -44,8 +44,8 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
     in_zone_.clear();
   }
   // the far pairs whose time has come (an entry is stale when the pair was rescheduled since)
-  while (!far_.empty() && t_next_[static_cast<size_t>(far_.front())] <= t) {
-    const int p = far_.front();
+  while (!far_.empty() && far_.front().t_s <= t) {
+    const int p = far_.front().pair;
     far_remove(p);
     add(p);
   }
@@ -96,10 +96,11 @@ void PairSchedule::schedule(int pair, double t, double t_next, bool in_zone) {
   }
   const int at = far_at_[static_cast<size_t>(pair)];
   if (at < 0) {
-    far_.push_back(pair);
+    far_.push_back({t_next, pair});
     far_at_[static_cast<size_t>(pair)] = static_cast<int>(far_.size() - 1);
     far_up(far_.size() - 1);
   } else {
+    far_[static_cast<size_t>(at)].t_s = t_next;
     far_up(static_cast<size_t>(at));
     far_down(static_cast<size_t>(far_at_[static_cast<size_t>(pair)]));
   }
@@ -115,52 +116,47 @@ void PairSchedule::schedule(int pair, double t, double t_next, bool in_zone) {
   }
 }
 
-bool PairSchedule::far_less(int x, int y) const {
-  const double tx = t_next_[static_cast<size_t>(x)], ty = t_next_[static_cast<size_t>(y)];
-  return tx < ty || (tx == ty && x < y);
-}
-
-void PairSchedule::far_place(size_t i, int pair) {
-  far_[i] = pair;
-  far_at_[static_cast<size_t>(pair)] = static_cast<int>(i);
+void PairSchedule::far_place(size_t i, const FarEntry& e) {
+  far_[i] = e;
+  far_at_[static_cast<size_t>(e.pair)] = static_cast<int>(i);
 }
 
 void PairSchedule::far_up(size_t i) {
-  const int p = far_[i];
+  const FarEntry e = far_[i];
   while (i > 0) {
     const size_t up = (i - 1) / 2;
-    if (!far_less(p, far_[up])) break;
+    if (!far_less(e, far_[up])) break;
     far_place(i, far_[up]);
     i = up;
   }
-  far_place(i, p);
+  far_place(i, e);
 }
 
 void PairSchedule::far_down(size_t i) {
-  const int p = far_[i];
+  const FarEntry e = far_[i];
   const size_t n = far_.size();
   while (true) {
     size_t c = 2 * i + 1;
     if (c >= n) break;
     if (c + 1 < n && far_less(far_[c + 1], far_[c])) ++c;
-    if (!far_less(far_[c], p)) break;
+    if (!far_less(far_[c], e)) break;
     far_place(i, far_[c]);
     i = c;
   }
-  far_place(i, p);
+  far_place(i, e);
 }
 
 void PairSchedule::far_remove(int pair) {
   const int at = far_at_[static_cast<size_t>(pair)];
   if (at < 0) return;
   far_at_[static_cast<size_t>(pair)] = -1;
-  const int last = far_.back();
+  const FarEntry last = far_.back();
   far_.pop_back();
-  if (last == pair) return;
+  if (last.pair == pair) return;
   const size_t i = static_cast<size_t>(at);
   far_place(i, last);
   far_up(i);
-  far_down(static_cast<size_t>(far_at_[static_cast<size_t>(last)]));
+  far_down(static_cast<size_t>(far_at_[static_cast<size_t>(last.pair)]));
 }
 
 }  // namespace mast

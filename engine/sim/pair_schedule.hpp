@@ -105,11 +105,18 @@ class PairSchedule {
   // the far pairs, a binary min-heap on (t_next_, pair) with each pair's place in it (-1: not
   // in it), so that a pair rescheduled before it is due moves in place: the heap holds at most
   // one entry per pair (no stale entries to sift past)
-  std::vector<int> far_;
+  // (each entry holds its time, so that sifting reads the heap's own memory)
+  struct FarEntry {
+    double t_s;
+    int pair;
+  };
+  std::vector<FarEntry> far_;
   std::vector<int> far_at_;
   std::vector<double> t_next_;
-  bool far_less(int x, int y) const;
-  void far_place(size_t i, int pair);
+  static bool far_less(const FarEntry& x, const FarEntry& y) {
+    return x.t_s < y.t_s || (x.t_s == y.t_s && x.pair < y.pair);
+  }
+  void far_place(size_t i, const FarEntry& e);
   void far_up(size_t i);
   void far_down(size_t i);
   void far_remove(int pair);

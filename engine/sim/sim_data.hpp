@@ -146,8 +146,11 @@ struct Group {
 /// A body's place: its group and its frame in the group's frame, and its own mass.
 struct BodySlot {
   int group = 0;
+  /// Set with set_placement (sim/body_state.hpp), which keeps cog_in_group_m with it.
   Placement in_group;
   MassProperties own_mass;
+  /// The body's CoG in its group's frame (in_group applied to own_mass's CoG), m.
+  Vec3 cog_in_group_m = Vec3::Zero();
   /// Alone in its group with the group's frame (a free body): the body's state is the
   /// group's.
   bool alone = false;

@@ -100,6 +100,39 @@ double refine_flyby(const SimModel& m, const SimData& d, int a, int b, double t_
   return best;
 }
 
+// the bodies' kinematics for the monitor's update (refilled before each call: the monitor keeps
+// the bodies it is given for the swept test of its next call, giving back those of its last)
+void fill_bodies(const SimModel& m, const SimData& d, std::vector<BodyKinematics>& k) {
+  const int n = static_cast<int>(d.bodies.size());
+  k.resize(d.bodies.size());
+  // (a free body on its own clock without its attitude: filled in from its clock by the checks
+  // that need it, at this update or, for the swept test, at the one before)
+  // (a free body moved by gravity alone: on its own clock, no drag, no host load this step)
+  const bool gravity_only = !m.scenario.sim.drag && !m.options.host_driven;
+  // (the angular velocity of the group the riding bodies ride in, once per group in a row)
+  int rate_group = -1;
+  Vec3 group_rate = Vec3::Zero();
+  for (int b = 0; b < n; ++b) {
+    const BodySlot& slot = d.bodies[static_cast<size_t>(b)];
+    if (slot.alone) {
+      k[b] = body_translation_kinematics(d, b);
+    } else {
+      if (slot.group != rate_group) {
+        const RigidState& gs = group_state(d, slot.group);
+        group_rate = gs.quat_body_to_eci * gs.rate_body_radps;
+        rate_group = slot.group;
+      }
+      k[b] = body_translation_kinematics(d, b, group_rate);
+    }
+    if (!gravity_only || !k[b].free) continue;
+    const size_t gi = static_cast<size_t>(d.bodies[b].group);
+    const bool host = gi < d.host_group_loads.size() &&
+                      (!d.host_group_loads[gi].force_eci_n.isZero(0.0) ||
+                       !d.host_group_loads[gi].torque_body_nm.isZero(0.0));
+    k[b].drift_free = !host && on_own_clock(m, d, static_cast<int>(gi)) && d.groups[gi].clock.on;
+  }
+}
+
 }  // namespace
 
 void update_clearance(const SimModel& m, SimData& d) {
@@ -111,20 +144,7 @@ void update_clearance(const SimModel& m, SimData& d) {
   if (!any_free) return;
   d.clearance.set_record_samples(m.options.record_pair_samples);
   std::vector<BodyKinematics>& k = d.kinematics_buf;
-  k.resize(d.bodies.size());
-  // (a free body on its own clock without its attitude: filled in from its clock by the checks
-  // that need it, at this update or, for the swept test, at the one before)
-  // (a free body moved by gravity alone: on its own clock, no drag, no host load this step)
-  const bool gravity_only = !m.scenario.sim.drag && !m.options.host_driven;
-  for (int b = 0; b < n; ++b) {
-    k[b] = body_translation_kinematics(d, b);
-    if (!gravity_only || !k[b].free) continue;
-    const size_t gi = static_cast<size_t>(d.bodies[b].group);
-    const bool host = gi < d.host_group_loads.size() &&
-                      (!d.host_group_loads[gi].force_eci_n.isZero(0.0) ||
-                       !d.host_group_loads[gi].torque_body_nm.isZero(0.0));
-    k[b].drift_free = !host && on_own_clock(m, d, static_cast<int>(gi)) && d.groups[gi].clock.on;
-  }
+  fill_bodies(m, d, k);
   const SimData& cd = d;
   const AttitudeFill fill = [&cd](int b, double t, BodyKinematics& kb) {
     complete_kinematics(cd, b, t, kb);
@@ -159,7 +179,10 @@ void update_clearance(const SimModel& m, SimData& d) {
     if (!m.scenario.collision.continue_after_collision) d.stopped = true;
   }
   // a run stopped by a contact: every pair's latest values are current (pairs.csv's last rows)
-  if (d.stopped) d.clearance.update(d.t_s, k, fill, nullptr, d.ref.state().pos_m, true, false);
+  if (d.stopped) {
+    fill_bodies(m, d, k);
+    d.clearance.update(d.t_s, k, fill, nullptr, d.ref.state().pos_m, true, false);
+  }
 }
 
 }  // namespace mast
