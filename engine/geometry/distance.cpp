@@ -248,6 +248,18 @@ CompoundDistance compound_distance(const std::vector<PlacedShape>& a,
         best.distance_m = std::numeric_limits<double>::quiet_NaN();
         return best;
       }
+  // one part each (the usual body): the parts' distance, as the search below finds it
+  if (a.size() == 1 && b.size() == 1) {
+    const DistanceResult d = shape_distance(a[0], b[0]);
+    if (d.distance_m < best.distance_m) {
+      best.distance_m = d.distance_m;
+      best.part_a = 0;
+      best.part_b = 0;
+      best.point_a_m = d.point_a_m;
+      best.point_b_m = d.point_b_m;
+    }
+    return best;
+  }
   std::vector<double> ra(a.size());
   std::vector<double> rb(b.size());
   for (size_t i = 0; i < a.size(); ++i) ra[i] = shape_bounding_radius(*a[i].shape);
