@@ -106,6 +106,7 @@ void ClearanceMonitor::reset(std::vector<BodyGeometry> geometry, const Collision
   swept_tests_ = 0;
   pair_checks_ = 0;
   schedule_.reset(n);
+  frame_ = 0;
   k_prev_.clear();
   have_prev_ = false;
 }
@@ -307,16 +308,41 @@ void ClearanceMonitor::schedule_pair(int i, double t, const std::vector<BodyKine
     // (too far apart for the gradient's bound: each body's own gravity bounds the drift)
     if (n_drifts == 0)
       for (double horizon : {10.0, 100.0}) drifts[n_drifts++] = {2.0 * gravity_mps2_ * horizon, horizon};
+  } else if (ka.drift_free || kb.drift_free) {
+    // one body moved by gravity alone (f), the other not (o): o's velocity within 2 slack_o
+    // of the checked one until o is kicked; f's (relative to the reference point, which falls
+    // freely too) drifts by at most G D_f T over a horizon T, D_f = (|x_f| + |v_f| T) /
+    // (1 - G T^2) bounding f's distance from the reference point (beyond 0.87 R: 2 mu / R^2 T,
+    // the two gravities); a kick of f does not bring the pair
+    const BodyKinematics& kf = ka.drift_free ? ka : kb;
+    const double e_o = 2.0 * schedule_.slack_mps(ka.drift_free ? p.b : p.a);
+    const double grad = gradient_per_s2_, xf = kf.cog_m.norm(), vf = kf.vel_mps.norm();
+    for (double horizon : {10.0, 30.0, 100.0, 190.0, 600.0}) {
+      if (grad * horizon * horizon > 0.25) break;
+      const double span = (xf + vf * horizon) / (1.0 - grad * horizon * horizon);
+      if (span > drift_free_span_m_) break;
+      drifts[n_drifts++] = {e_o + grad * span * horizon, horizon};
+    }
+    if (n_drifts == 0)
+      for (double horizon : {10.0, 100.0})
+        drifts[n_drifts++] = {e_o + 2.0 * gravity_mps2_ * horizon, horizon};
   } else {
     drifts[n_drifts++] = {2.0 * (schedule_.slack_mps(p.a) + schedule_.slack_mps(p.b)),
                           std::numeric_limits<double>::infinity()};
   }
-  // far: due when it could have come to the zone plus its margin
+  // far: due when it could have come to the zone plus its margin; a pair receding faster than
+  // its drift and the zone's growth (r' > E + 2 g) never comes nearer than now within the
+  // bound's horizon (|r0 + v0 s| >= d + r' s, so the CoG distance stays above d + (r' - E) s):
+  // due at the horizon's end (a kick of either body brings it sooner)
+  const double rdot_now = p.range_rate_mps;
   double far_next = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < n_drifts; ++k) {
     const double c = v + drifts[k].e_mps + g2, margin = 2.0 * c * h;
-    if (dc > zone + margin)
-      far_next = std::max(far_next, t + std::min(drifts[k].horizon_s, (dc - zone - margin) / c));
+    if (!(dc > zone + margin)) continue;
+    const double ahead =
+        rdot_now > drifts[k].e_mps + g2 ? drifts[k].horizon_s
+                                        : std::min(drifts[k].horizon_s, (dc - zone - margin) / c);
+    far_next = std::max(far_next, t + ahead);
   }
   if (far_next > -std::numeric_limits<double>::infinity()) {
     schedule_.schedule(i, t, far_next, false);

@@ -200,6 +200,12 @@ class ClearanceMonitor {
                         ? 1.01 * mu_m3ps2 / (min_radius_m * min_radius_m)
                         : 0.0;
   }
+  /// The relative frame the kinematics are given in (the run's count of re-centrings): a new
+  /// one brings every pair at the next update (sim/pair_schedule.hpp).
+  void set_frame(int frame) {
+    if (frame != frame_) schedule_.restart();
+    frame_ = frame;
+  }
   /// Keep each pair's samples (PairState::samples); on by default, reset() keeps the setting.
   void set_record_samples(bool on) { record_samples_ = on; }
   /// Pair checks made so far (the narrow phase runs in some of them).
@@ -252,6 +258,7 @@ class ClearanceMonitor {
   double drift_free_span_m_ = std::numeric_limits<double>::infinity();
   double gravity_mps2_ = 0.0;
   PairSchedule schedule_;
+  int frame_ = 0;
   std::vector<int> due_;
   std::vector<Vec3> pos_buf_, vel_buf_;
   std::vector<char> free_buf_;

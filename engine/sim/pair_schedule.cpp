@@ -58,8 +58,12 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
     const bool reclassed = free[s] != free_prev_[s] &&
                            (free[s] == kDriftFree || free_prev_[s] == kDriftFree);
     free_prev_[s] = free[s];
+    // (a body moved by gravity alone has no slack: its pairs are scheduled from bounds of
+    // their own, sim/pair_schedule.hpp)
+    const bool drift_free = free[s] == kDriftFree;
     const bool kick = !started_ || freed || reclassed ||
-                      (vel[s] - v_ref_[s]).squaredNorm() > slack_[s] * slack_[s];
+                      (!drift_free && (vel[s] - v_ref_[s]).squaredNorm() > slack_[s] * slack_[s]);
+    if (!kick && drift_free) continue;
     // (a slack grown by a separation, kept for a horizon: given back; the own slack is at
     // least kSlackMin_mps)
     if (!kick && (slack_[s] <= 2.0 * kSlackMin_mps || t - t_kick_[s] < kSlackHorizon_s)) continue;
@@ -72,20 +76,18 @@ void PairSchedule::collect_due(double t, const std::vector<Vec3>& pos, const std
     t_kick_[s] = t;
     ++kicks_;
     // (a pair is monitored while one of its bodies is free: the others wait for that body's
-    // release, which kicks it; a pair of two bodies moved by gravity alone does not depend on
-    // their slacks, unless one of them has just become such or no longer is)
-    const bool all = !started_ || freed || reclassed;
-    const bool drift_free = free[s] == kDriftFree;
+    // release, which kicks it)
     for (int j = 0; j < n_; ++j) {
       const char fj = free[static_cast<size_t>(j)];
       if (j == i || !(free[s] || fj)) continue;
-      if (!all && drift_free && fj == kDriftFree) continue;
       add(pair_index(std::min(i, j), std::max(i, j)));
     }
   }
   started_ = true;
   std::sort(due.begin(), due.end());
 }
+
+void PairSchedule::restart() { started_ = false; }
 
 void PairSchedule::schedule(int pair, double t, double t_next, bool in_zone) {
   t_next_[static_cast<size_t>(pair)] = t_next;

@@ -16,8 +16,10 @@
 // one per step; once it has kept within its slack for kSlackHorizon_s, a larger slack than its
 // own is given back (a kick: every pair of it is checked and its reference taken again).
 //
-// Two free bodies moved by gravity alone (on their own clocks, no drag, no host load:
-// kDriftFree) change their relative velocity by the gravity difference between them only,
+// A free body moved by gravity alone (on its own clock, no drag, no host load: kDriftFree) has
+// no slack and is never kicked for its velocity (only when it becomes such, or no longer is):
+// the bounds of its pairs are of their own. Two such bodies change their relative velocity by
+// the gravity difference between them only,
 // |dv_rel'| <= G |r_b - r_a|, G a bound on the gravity gradient's norm (2 mu / r^3 for a point
 // mass; G = 3 mu / (0.9 R)^3 with R the Earth's radius holds anywhere on a segment up to 0.87 R
 // long between two points above the ground, J2 and J3 included). Their pair does not depend on
@@ -25,7 +27,13 @@
 // D = (d + c0 T) / (1 - G T^2) of each other (c0 = |v_rel| + 2 growth rate), so its relative
 // velocity drifts by at most E = G D T; each of a few horizons (10, 30, 100, 190 s) gives E, and
 // the latest next check any of them allows, at most T ahead, is taken (beyond 0.87 R apart: E =
-// 2 mu / R^2 T, each body's own gravity). A kick of either body does not bring the pair.
+// 2 mu / R^2 T, each body's own gravity). With one such body f and another o, o's velocity
+// stays within 2 slack_o of the checked one until o is kicked, and f's, relative to the
+// reference point (which falls freely too), drifts by at most G D_f T over a horizon T, D_f =
+// (|x_f| + |v_f| T) / (1 - G T^2) bounding f's distance x_f from the reference point (the same
+// bound with the reference point as the other body): E = 2 slack_o + G D_f T, over the same
+// horizons. A re-centred relative frame brings every pair (restart), since slack_o is measured
+// in the frame of the run and f's bound in the frame of the check.
 //
 // A pair is in its zone while its CoG distance is within Z (the largest CoG distance at which
 // any of its checks can fire: the report distance, the fly-by distance, the GJK distance, the
@@ -74,14 +82,14 @@ class PairSchedule {
   /// alone (kDriftFree: on its own clock, no drag, no host load).
   static constexpr char kDriftFree = 2;
   /// Starts the update at t_s: the pairs due (sorted by index, each once) are put in due_out;
-  /// a body that became free (or kDriftFree, or no longer), or whose velocity left its slack,
-  /// brings every pair of it, but for a kDriftFree body that left its slack its pairs with the
-  /// other kDriftFree bodies (scheduled from the gravity gradient between the two, not from
-  /// their slacks).
+  /// a body that became free (or kDriftFree, or no longer), or whose velocity left its slack
+  /// (not a kDriftFree body: it has none), brings every pair of it.
   /// Pairs that are not active are included; the caller skips them. At an output time, the
   /// pairs skipped inside their zones are due too.
   void collect_due(double t_s, const std::vector<Vec3>& pos_m, const std::vector<Vec3>& vel_mps,
                    const std::vector<char>& free, bool output_time, std::vector<int>& due_out);
+  /// Every body is kicked at the next collect_due (every pair due; the slacks start again).
+  void restart();
   /// A pair was checked at t_s and is next due at t_next_s (t_s: at the next update);
   /// in_zone: skipped inside its zone (due at output times too).
   void schedule(int pair, double t_s, double t_next_s, bool in_zone);

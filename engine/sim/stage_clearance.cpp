@@ -143,6 +143,7 @@ void update_clearance(const SimModel& m, SimData& d) {
   for (int b = 1; b < n && !any_free; ++b) any_free = d.payloads[b].phase == PayloadPhase::kFree;
   if (!any_free) return;
   d.clearance.set_record_samples(m.options.record_pair_samples);
+  d.clearance.set_frame(d.rectifications);
   std::vector<BodyKinematics>& k = d.kinematics_buf;
   fill_bodies(m, d, k);
   const SimData& cd = d;

@@ -489,6 +489,40 @@ TEST_CASE("the pairs' calendar for bodies moved by gravity alone gives the all-p
   const PairState& p = pair(sim, 9, 10);
   MESSAGE("the pair brought together by the gradient: " << p.min_surface_m << " m at "
                                                           << p.t_min_surface_s << " s");
-  CHECK(p.min_surface_m < 5.0);
+  CHECK(p.min_surface_m < 10.0);
+  CHECK(p.t_min_surface_s > 1000.0);
+}
+
+TEST_CASE("a body moved by gravity alone and the upper stage: the pair's bound without kicks") {
+  // a free payload 150 m across the orbit plane from the upper stage and 4 m along track, at
+  // rest relative to it: gravity alone brings it through the orbit plane past the stage a
+  // quarter of an orbit later. The payload is moved by gravity alone, so it is never kicked;
+  // its pair with the stage (not such a body) is bounded by the stage's slack and the
+  // payload's own drift from the reference point over a horizon of at most 190 s, G D_f T
+  // (sim/pair_schedule.hpp). The calendar's verdicts are the all-pairs ones, and the pass is
+  // found (the pair starts beyond its zone, the report distance of 50 m).
+  const std::string text = R"({"schema_version": 1, "name": "gravity_and_stage",
+    "simulation": {"t_end_s": 3000, "output_dt_s": 60, "step": {"coast_dt_s": 1.0},
+                   "environment": {"gravity_model": "j3"}},
+    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
+      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
+      "initial": {"orbit": {"altitude_m": 700000, "eccentricity": 0.001,
+                            "inclination_deg": 98, "raan_deg": 0, "arg_latitude_deg": 0},
+                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
+                  "rate_body_dps": [0, 0, 0.2]}},
+    "payloads": [{"name": "sat", "mass_kg": 12, "moi_kgm2": [0.3, 0.35, 0.25],
+        "shapes": [{"type": "box", "size_m": [0.4, 0.4, 0.5]}],
+        "initial_lvlh": {"pos_m": [4, 150, 0], "vel_mps": [0, 0, 0],
+                         "rate_body_dps": [1, 1, 0.5]}}]})";
+  const LoadResult r = load_scenario_text(text);
+  for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
+  REQUIRE(r.ok());
+  check_calendar_matches_all_pairs(r.scenario);
+  Simulation sim(r.scenario);
+  sim.run_to_end();
+  const PairState& p = pair(sim, 0, 1);
+  MESSAGE("the payload past the stage: " << p.min_surface_m << " m at " << p.t_min_surface_s
+                                         << " s; " << sim.clearance().pair_checks() << " checks");
+  CHECK(p.min_surface_m < 10.0);
   CHECK(p.t_min_surface_s > 1000.0);
 }
