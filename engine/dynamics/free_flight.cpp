@@ -44,11 +44,14 @@ State axpy(const State& s, double h, const State& d) {
 
 int propagate_free_body(RigidState& rs, const InertialParams& ip, const ReferenceOrbit& ref,
                         double t0, double t1, const ExternalLoads& loads,
-                        double max_rotation_rad) {
+                        double max_rotation_rad, double max_substep_s) {
   const double span = t1 - t0;
   if (!(span > 0.0)) return 0;
   const double turn = rs.rate_body_radps.norm() * span;
-  const int n = std::max(1, static_cast<int>(std::ceil(turn / max_rotation_rad)));
+  int n = std::max(1, static_cast<int>(std::ceil(turn / max_rotation_rad)));
+  // (substeps of at most max_substep_s: a step's rounding of a whole number of them allowed)
+  if (std::isfinite(max_substep_s) && span > max_substep_s * (1.0 + 1e-9))
+    n = std::max(n, static_cast<int>(std::ceil(span / max_substep_s - 1e-9)));
   const double h = span / n;
   const Quat& q0 = rs.quat_body_to_eci;
   State s{rs.pos_m, rs.vel_mps, Vec4(q0.w(), q0.x(), q0.y(), q0.z()), rs.rate_body_radps};

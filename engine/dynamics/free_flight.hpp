@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 // The free-flight propagator: a free 6-DoF rigid body (translation in the relative frame,
 // rotation with Euler's equations and the full inertia tensor), integrated with RK4.
 
@@ -43,10 +44,12 @@ struct ExternalLoads {
 
 /// Propagates a free rigid body from ref's interval start to t1_s (the reference orbit must
 /// already be advanced over [t0_s, t1_s]). The interval is split into RK4 substeps so that the
-/// body turns at most max_rotation_rad per substep. Returns the substeps taken.
+/// body turns at most max_rotation_rad per substep, each at most max_substep_s long. Returns
+/// the substeps taken.
 int propagate_free_body(RigidState& s, const InertialParams& ip, const ReferenceOrbit& ref,
                         double t0_s, double t1_s, const ExternalLoads& loads,
-                        double max_rotation_rad);
+                        double max_rotation_rad,
+                        double max_substep_s = std::numeric_limits<double>::infinity());
 
 /// Relative gravitational acceleration g(r_ref + x) - g(r_ref), m/s^2.
 Vec3 relative_gravity(const Vec3& ref_pos_eci_m, const Vec3& rel_pos_m, const GravityField& g);

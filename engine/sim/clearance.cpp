@@ -102,6 +102,7 @@ void ClearanceMonitor::reset(std::vector<BodyGeometry> geometry, const Collision
       pairs_.back().b = b;
     }
   safe_step_s_ = std::numeric_limits<double>::infinity();
+  all_drift_free_ = false;
   narrow_checks_ = 0;
   swept_tests_ = 0;
   pair_checks_ = 0;
@@ -156,7 +157,7 @@ std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>&
     free_buf_.resize(k.size());
     for (size_t b = 0; b < k.size(); ++b)
       pos_buf_[b] = k[b].cog_m, vel_buf_[b] = k[b].vel_mps,
-      free_buf_[b] = !k[b].free ? 0 : k[b].drift_free ? PairSchedule::kDriftFree : 1;
+      free_buf_[b] = k[b].drift_free ? PairSchedule::kDriftFree : k[b].free ? 1 : 0;
 
     schedule_.set_tidal_rate(tidal_per_s2_);
     schedule_.collect_due(t, pos_buf_, vel_buf_, free_buf_, output_time, due_);
@@ -172,6 +173,8 @@ std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>&
       if (!(again && p.active && p.t_checked_s == t))
         check_pair(i, t, k, refine, ref_pos, swept_ok, touched);
     }
+  all_drift_free_ = scheduled();
+  for (const BodyKinematics& kb : k) all_drift_free_ = all_drift_free_ && kb.drift_free;
   // (k is the caller's to refill: it takes the previous call's bodies in exchange)
   k_prev_.swap(k);
   t_prev_s_ = t;

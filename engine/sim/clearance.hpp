@@ -214,6 +214,15 @@ class ClearanceMonitor {
   long long schedule_kicks() const { return schedule_.kicks(); }
   /// No monitored pair can touch within this time (conservative advancement), s.
   double safe_step_s() const { return safe_step_s_; }
+  /// At the last update, every body was moved by gravity alone (BodyKinematics::drift_free)
+  /// and the pairs are on their calendar: no body is kicked, so no update is needed before
+  /// next_due_s().
+  bool all_drift_free() const { return all_drift_free_; }
+  /// The earliest time a pair is due on the calendar (sim/pair_schedule.hpp; -infinity: at
+  /// the next update).
+  double next_due_s() const {
+    return scheduled() ? schedule_.next_due_s() : -std::numeric_limits<double>::infinity();
+  }
   const std::vector<PairState>& pairs() const { return pairs_; }
   const BodyGeometry& geometry(int body) const { return geometry_[static_cast<size_t>(body)]; }
   /// Surface distance of bodies a and b at these kinematics (GJK, or +inf without shapes).
@@ -247,6 +256,7 @@ class ClearanceMonitor {
   bool swept_check(PairState& p, std::vector<BodyKinematics>& k, double t_s,
                    const Vec3& ref_pos);
   double safe_step_s_ = std::numeric_limits<double>::infinity();
+  bool all_drift_free_ = false;
   bool broad_phase_ = true;
   mutable long long narrow_checks_ = 0;
   long long swept_tests_ = 0;

@@ -54,6 +54,7 @@
 // plus O(k log P) for the k pairs due.
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/types.hpp"
@@ -90,6 +91,13 @@ class PairSchedule {
                    const std::vector<char>& free, bool output_time, std::vector<int>& due_out);
   /// Every body is kicked at the next collect_due (every pair due; the slacks start again).
   void restart();
+  /// The earliest time a pair is due: -infinity when one is due at the next update (a near
+  /// pair, or before the first update), +infinity when none is scheduled. (The pairs skipped
+  /// inside their zones are also due at output times.)
+  double next_due_s() const {
+    if (!started_ || !near_.empty()) return -std::numeric_limits<double>::infinity();
+    return far_.empty() ? std::numeric_limits<double>::infinity() : far_.front().t_s;
+  }
   /// A pair was checked at t_s and is next due at t_next_s (t_s: at the next update);
   /// in_zone: skipped inside its zone (due at output times too).
   void schedule(int pair, double t_s, double t_next_s, bool in_zone);

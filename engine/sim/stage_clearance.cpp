@@ -124,12 +124,21 @@ void fill_bodies(const SimModel& m, const SimData& d, std::vector<BodyKinematics
       }
       k[b] = body_translation_kinematics(d, b, group_rate);
     }
-    if (!gravity_only || !k[b].free) continue;
+    if (!gravity_only || !(k[b].free || b == 0)) continue;
     const size_t gi = static_cast<size_t>(d.bodies[b].group);
     const bool host = gi < d.host_group_loads.size() &&
                       (!d.host_group_loads[gi].force_eci_n.isZero(0.0) ||
                        !d.host_group_loads[gi].torque_body_nm.isZero(0.0));
-    k[b].drift_free = !host && on_own_clock(m, d, static_cast<int>(gi)) && d.groups[gi].clock.on;
+    if (host) continue;
+    if (b == 0) {
+      // the upper stage alone in its composite, outside ODE, without an AOCS (no thrust): its
+      // CoG too is moved by gravity alone (RK4 over the run's steps)
+      const Group& g = d.groups[gi];
+      k[b].drift_free = !m.scenario.aocs.enabled && !m.options.brute_force &&
+                        g.members.size() == 1 && g.ode_body == kNoOde;
+      continue;
+    }
+    k[b].drift_free = on_own_clock(m, d, static_cast<int>(gi)) && d.groups[gi].clock.on;
   }
 }
 

@@ -190,7 +190,8 @@ void free_flight(const SimModel& m, SimData& d, double t0, double t1) {
     // (a prescribed upper stage is moved by the host, not propagated)
     if (m.options.host_driven && i == 0) continue;
     d.substeps +=
-        propagate_free_body(g.state, g.inertial, d.ref, t0, t1, d.step_record.loads[i], max_rot);
+        propagate_free_body(g.state, g.inertial, d.ref, t0, t1, d.step_record.loads[i], max_rot,
+                            m.scenario.sim.step.coast_dt_s);
   }
 }
 

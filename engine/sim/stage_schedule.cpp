@@ -28,11 +28,23 @@ double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, do
   const double dt = sim.step.coast_dt_s;
   double k = std::floor(d.t_s / dt) + 1.0;
   if (k * dt - d.t_s < 1e-9 * dt) k += 1.0;
-  t1 = std::min(t1, k * dt);
   // close approaches: no monitored pair may touch within a step (conservative advancement)
   const double safe = std::max(d.clearance.safe_step_s(), m.scenario.collision.min_step_s);
-  if (d.t_s + safe < t1) t1 = d.t_s + safe;
-  return t1;
+  if (d.t_s + safe < std::min(t1, k * dt)) return d.t_s + safe;
+  // every body moved by gravity alone (none is kicked) and no pair due before a later grid
+  // time: the grid times between would check nothing (and bound no step: their safe step
+  // would be unbounded), so the step goes on to the first grid time at or after the earliest
+  // check due, where the run with every grid time would check it too
+  if (d.clearance.all_drift_free() && !m.options.host_driven) {
+    const double due = d.clearance.next_due_s();
+    if (due > k * dt) {
+      double k_due = std::ceil(due / dt);
+      while (k_due * dt < due) k_due += 1.0;
+      while ((k_due - 1.0) * dt >= due) k_due -= 1.0;
+      k = std::max(k, k_due);
+    }
+  }
+  return std::min(t1, k * dt);
 }
 
 bool output_due(const SimModel& m, SimData& d) {

@@ -391,7 +391,9 @@ void check_calendar_matches_all_pairs(const std::shared_ptr<const Scenario>& sc)
   cal.run_to_end();
   all.run_to_end();
   CHECK(cal.time_s() == all.time_s());
-  CHECK(cal.steps_taken() == all.steps_taken());
+  // (with every body moved by gravity alone, the calendar's run skips the grid times at which
+  // no check is due)
+  CHECK(cal.steps_taken() <= all.steps_taken());
   const auto& a = cal.clearance().pairs();
   const auto& b = all.clearance().pairs();
   REQUIRE(a.size() == b.size());

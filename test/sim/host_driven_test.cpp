@@ -75,7 +75,17 @@ TEST_CASE("host-driven: fed the upper stage's own trajectory, the payloads follo
   }
   // (the conservative advancement near a close approach may split a step: its safe step
   // depends on the pair's state to the last bit)
-  CHECK(host.steps_taken() <= normal.steps_taken() + 3);
+  // (the normal run skips the coast grid times at which no check is due once every body is
+  // moved by gravity alone; a host's stage is not, so its run takes them: counted here)
+  const double coast = sc->sim.step.coast_dt_s;
+  std::int64_t grid_steps = 0;
+  double t_prev = 0.0;
+  for (const Sample& s : rec) {
+    const double h = s.t_s - t_prev;
+    grid_steps += h > coast * (1.0 + 1e-9) ? static_cast<std::int64_t>(std::ceil(h / coast - 1e-9)) : 1;
+    t_prev = s.t_s;
+  }
+  CHECK(host.steps_taken() <= grid_steps + 3);
   MESSAGE("host-driven vs normal run, payloads over 40 s: position " << max_dp << " m, velocity "
           << max_dv << " m/s, attitude " << max_da << " rad, rate " << max_dw << " rad/s");
   // the bound of (i): 3 ulps of the orbit radius over a 2 ms step (measured: 1x), and its

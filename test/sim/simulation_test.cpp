@@ -271,7 +271,10 @@ TEST_CASE("saving a run's state is a copy of its data: a restored run continues 
   const std::int64_t steps = sim.steps_taken();
   const size_t events = sim.events().size();
   sim.restore(saved);
-  CHECK(sim.time_s() == 300.0);
+  // (the run's own time: advance_to looks ahead from the step before a target between steps)
+  CHECK(sim.time_s() == saved.t_s);
+  CHECK(saved.t_s <= 300.0);
+  CHECK(saved.t_s > 200.0);
   CHECK(sim.steps_taken() < steps);
   sim.run_to_end();
   CHECK(sim.steps_taken() == steps);

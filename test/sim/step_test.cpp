@@ -40,9 +40,13 @@ TEST_CASE("step: exact stops, the output flag, fine steps in ODE and coast steps
   const double fine = f.sc->sim.step.separation_dt_s, coast = f.sc->sim.step.coast_dt_s;
   int outputs = 0;
   double t_prev = 0.0;
-  bool saw_fine = false, saw_coast = false;
+  bool saw_fine = false, saw_coast = false, saw_long = false;
   while (!finished(m, f.d)) {
     const bool in_ode = f.w.body_count() > 0;
+    // (every body moved by gravity alone: the step goes on to the next grid time a pair check
+    // is due at, a whole number of coast steps)
+    const bool drift_free = f.d.clearance.all_drift_free();
+    const double due_check = f.d.clearance.next_due_s();
     const bool due = step(m, f.d, f.w, t_end);
     const double t = f.d.t_s, h = t - t_prev;
     REQUIRE(h > 0.0);
@@ -50,8 +54,16 @@ TEST_CASE("step: exact stops, the output flag, fine steps in ODE and coast steps
       // (near a stop: one step of up to 1.5 dt, or two equal ones)
       CHECK(h <= 1.5 * fine + 1e-12);
       saw_fine = true;
+    } else if (h > coast + 1e-12) {
+      // a longer step: only when no body is kicked and no check is due before its end, which
+      // is a grid time (or a stop)
+      CHECK(drift_free);
+      CHECK(due_check >= t - coast);
+      const bool on_grid = std::abs(t / coast - std::round(t / coast)) < 1e-9;
+      const bool on_output = std::abs(t / dt_out - std::round(t / dt_out)) < 1e-9;
+      CHECK((on_grid || on_output || t >= t_end));
+      saw_long = true;
     } else {
-      CHECK(h <= coast + 1e-12);
       saw_coast = saw_coast || h > 10.0 * fine;
     }
     // an output time is never stepped over
@@ -64,6 +76,8 @@ TEST_CASE("step: exact stops, the output flag, fine steps in ODE and coast steps
   CHECK(f.d.t_s == t_end);
   CHECK(saw_fine);
   CHECK(saw_coast);
+  MESSAGE("steps longer than the coast step (every body moved by gravity alone): "
+          << (saw_long ? "some" : "none"));
   CHECK(outputs == static_cast<int>(std::floor(t_end / dt_out)) + (std::fmod(t_end, dt_out) != 0.0));
   // a finished run takes no step
   CHECK_FALSE(step(m, f.d, f.w, t_end));
