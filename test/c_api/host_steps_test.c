@@ -2,12 +2,15 @@
  * issue 16's AOCS clock): vega_ssms (an AOCS in lvlh_hold, 20 separations) advanced in host
  * steps of 0.1, 0.37, 1 and 7.3 s ends in the final states of one mast_advance_to, to 1e-9 m
  * and 1e-12 m/s (issue 16's target; bit for bit is the aim), with the same events and
- * separations. */
+ * separations. single_separation too: once its payload is free, every body is moved by gravity
+ * alone and the run's steps go from one due pair check to the next (several coast steps), so a
+ * host's call lands inside such a step. */
 #include <math.h>
 
 #include "c_test.h"
 
 #define VEGA MAST_SOURCE_DIR "/scenarios/vega_ssms.json"
+#define SINGLE MAST_SOURCE_DIR "/scenarios/single_separation.json"
 #define MAX_BODIES 32
 
 typedef struct outcome {
@@ -39,13 +42,13 @@ static void finish(mast_sim* sim, outcome* o) {
   }
 }
 
-static outcome run(double host_step_s) {
+static outcome run(const char* path, double host_step_s) {
   char err[2048];
   mast_sim* sim = NULL;
   outcome o;
   double t_end = 0.0, t = 0.0;
   long k = 0;
-  CHECK_STATUS(mast_create_from_file(VEGA, &sim, err, sizeof err), MAST_OK);
+  CHECK_STATUS(mast_create_from_file(path, &sim, err, sizeof err), MAST_OK);
   REQUIRE(sim != NULL);
   CHECK_STATUS(mast_end_time(sim, &t_end), MAST_OK);
   if (host_step_s <= 0.0) {
@@ -69,16 +72,16 @@ static outcome run(double host_step_s) {
   return o;
 }
 
-int main(void) {
+static void compare(const char* path) {
   const double steps[4] = {0.1, 0.37, 1.0, 7.3};
   outcome once, cut;
   int i, b, c;
-  once = run(0.0);
+  once = run(path, 0.0);
   REQUIRE(once.separations > 0);
   for (i = 0; i < 4; ++i) {
     double dpos = 0.0, dvel = 0.0, dsep = 0.0;
     int identical;
-    cut = run(steps[i]);
+    cut = run(path, steps[i]);
     CHECK(cut.t_s == once.t_s);
     CHECK(cut.bodies == once.bodies);
     CHECK(cut.events == once.events);
@@ -94,12 +97,18 @@ int main(void) {
     for (b = 0; b < once.separations; ++b)
       for (c = 0; c < 3; ++c) dsep = fmax(dsep, fabs(once.sep_vel[b][c] - cut.sep_vel[b][c]));
     identical = memcmp(once.states, cut.states, sizeof once.states) == 0;
-    printf("host steps of %.2f s: final states %s (max %.3g m, %.3g m/s), separation velocities "
-           "max %.3g m/s apart\n",
-           steps[i], identical ? "bit-identical" : "differ", dpos, dvel, dsep);
+    printf("%s, host steps of %.2f s: final states %s (max %.3g m, %.3g m/s), separation "
+           "velocities max %.3g m/s apart\n",
+           strrchr(path, '/') + 1, steps[i], identical ? "bit-identical" : "differ", dpos, dvel,
+           dsep);
     CHECK(dpos <= 1e-9);
     CHECK(dvel <= 1e-12);
     CHECK(dsep <= 1e-12);
   }
+}
+
+int main(void) {
+  compare(VEGA);
+  compare(SINGLE);
   return c_test_done("host_steps_test");
 }
