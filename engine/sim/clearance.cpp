@@ -376,6 +376,35 @@ void ClearanceMonitor::schedule_pair(int i, double t, const std::vector<BodyKine
       return;
     }
   }
+  // approaching in the zone, beyond the GJK distance and the distances the flags fire at (its
+  // sample falling, r' < -E): r.v <= d (r' + E) + s (|v_rel| + E)^2, so the CoG distance keeps
+  // falling for tau = d (-r' - E) / (|v_rel| + E)^2 and no local minimum, range-rate turn or
+  // flag lies in between; due 2 h_max before that (the samples before the turn are taken),
+  // when it could have come to the flags' distances plus the margin, and at output times
+  const bool falling = p.n_samples == 2 && p.sample_m[0] > p.sample_m[1];
+  if (dc - rsum >= spec_.near_distance_m && falling && rdot < 0.0) {
+    const double flags_zone = std::max({spec_.flyby_distance_m, rsum + spec_.near_distance_m,
+                                        rsum + spec_.threshold_m,
+                                        rsum + spec_.sphere_growth_mps * (age_a + age_b)});
+    const double t_grace = p.t_active_s + spec_.sphere_grace_period_s;
+    double best = t;
+    for (int k = 0; k < n_drifts; ++k) {
+      const double e = drifts[k].e_mps;
+      const double c = v + e + g2, margin = 2.0 * c * h;
+      if (!(rdot < -e) || !(dc > flags_zone + margin)) continue;
+      const double tau = dc * (-rdot - e) / ((v + e) * (v + e));
+      double t_next = t + std::min({drifts[k].horizon_s, tau - 2.0 * h,
+                                    (dc - flags_zone - margin) / c});
+      if (t < t_grace) t_next = std::min(t_next, t_grace);
+      best = std::max(best, t_next);
+    }
+    if (best > t) {
+      schedule_.schedule(i, t, best, true);
+      // no contact before the pair has come to the flags' distances and crossed its margin
+      p.safe_until_s = std::max(p.safe_until_s, best + 2.0 * h);
+      return;
+    }
+  }
   schedule_.schedule(i, t, t, false);
 }
 
