@@ -35,7 +35,14 @@ double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, do
   // time: the grid times between would check nothing (and bound no step: their safe step
   // would be unbounded), so the step goes on to the first grid time at or after the earliest
   // check due, where the run with every grid time would check it too
-  if (d.clearance.all_drift_free() && !m.options.host_driven) {
+  // (a host's load pending for the coming step keeps it to the grid: the load is held over one
+  // step of the run)
+  const auto host_load = [&] {
+    for (const ExternalLoads& h : d.host_loads)
+      if (!h.force_eci_n.isZero(0.0) || !h.torque_body_nm.isZero(0.0)) return true;
+    return false;
+  };
+  if (d.clearance.all_drift_free() && !m.options.host_driven && !host_load()) {
     const double due = d.clearance.next_due_s();
     if (due > k * dt) {
       double k_due = std::ceil(due / dt);

@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/frames.hpp"
+#include "scenario/load_scenario.hpp"
 #include "test_support.hpp"
 
 using namespace mast;
@@ -307,4 +308,39 @@ TEST_CASE("initial attitude wrt LVLH: identity aligns the body with LVLH") {
   const BodyStateEci s = sim.body_state_eci(0);
   const Mat3 lvlh = dcm_lvlh_to_eci(s.pos_eci_m, s.vel_eci_mps);
   CHECK((s.quat_body_to_eci.toRotationMatrix() - lvlh).norm() < 1e-14);
+}
+
+TEST_CASE("steps longer than the coast step only while no body is kicked and no host load waits") {
+  // single_separation: once the payload is free and far, every body is moved by gravity alone
+  // and the run steps from one due check to the next (several coast steps). A host's load is
+  // held over one step of the run (mast.h): a pending one keeps that step to the coast grid.
+  const LoadResult r =
+      load_scenario_file(std::string(MAST_SOURCE_DIR) + "/scenarios/single_separation.json");
+  REQUIRE(r.ok());
+  const double coast = r.scenario->sim.step.coast_dt_s;
+  Simulation free_run(r.scenario);
+  free_run.advance_to(5.0);
+  REQUIRE(free_run.payload_phase(1) == PayloadPhase::kFree);
+  // the first step longer than the coast step, and where it starts
+  double t_long = -1.0, longest = 0.0;
+  while (!free_run.finished()) {
+    const double t0 = free_run.time_s();
+    free_run.step();
+    const double h = free_run.time_s() - t0;
+    if (h > coast * (1.0 + 1e-9) && t_long < 0.0) t_long = t0;
+    longest = std::max(longest, h);
+  }
+  MESSAGE("longest step without host loads: " << longest << " s, the first from " << t_long
+                                                << " s");
+  REQUIRE(t_long > 0.0);
+  CHECK(longest > 3.0 * coast);
+  // the same run, a host's load on the payload just before that step: the step is one coast
+  // step, and the load acts over it alone
+  Simulation pushed(r.scenario);
+  pushed.advance_to(t_long);
+  REQUIRE(pushed.time_s() == t_long);
+  pushed.add_host_load(1, Vec3(1e-3, 0.0, 0.0), Vec3::Zero());
+  pushed.step();
+  MESSAGE("the step with the host's load: " << pushed.time_s() - t_long << " s");
+  CHECK(pushed.time_s() - t_long <= coast * (1.0 + 1e-9));
 }
