@@ -3,9 +3,36 @@
 #include <algorithm>
 #include <cmath>
 
+#include "environment/ground.hpp"
 #include "sim/stages.hpp"
 
 namespace mast {
+
+namespace {
+
+// a bound from below on the time before any body could reach the ground: the ellipsoid lies
+// inside the sphere of the equatorial radius, which each body reaches from its height h above
+// it no sooner than with its inward speed u and at most the gravity at the polar radius,
+// h <= u T + g T^2 / 2
+double time_to_ground_s(const SimModel& m, const SimData& d) {
+  const EarthConstants& earth = m.scenario.sim.gravity.earth;
+  const double r_polar = earth.radius_m * (1.0 - kWgs84Flattening);
+  const double g = 1.01 * earth.mu_m3ps2 / (r_polar * r_polar);
+  if (!(g > 0.0)) return std::numeric_limits<double>::infinity();
+  const CartesianState ref = d.ref.state();
+  double t = std::numeric_limits<double>::infinity();
+  for (const Group& gr : d.groups) {
+    if (gr.members.empty()) continue;
+    const Vec3 r = ref.pos_m + gr.state.pos_m, v = ref.vel_mps + gr.state.vel_mps;
+    const double rn = r.norm(), h = rn - earth.radius_m;
+    if (!(h > 0.0)) return 0.0;
+    const double u = std::max(0.0, -r.dot(v) / rn);
+    t = std::min(t, (std::sqrt(u * u + 2.0 * g * h) - u) / g);
+  }
+  return t;
+}
+
+}  // namespace
 
 double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, double t_limit) {
   const SimulationSpec& sim = m.scenario.sim;
@@ -48,7 +75,10 @@ double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, do
       double k_due = std::ceil(due / dt);
       while (k_due * dt < due) k_due += 1.0;
       while ((k_due - 1.0) * dt >= due) k_due -= 1.0;
-      k = std::max(k, k_due);
+      // (and no farther than a body could fall to the ground: its impact is found within a
+      // coast step, as with every grid time)
+      const double k_ground = std::floor((d.t_s + time_to_ground_s(m, d)) / dt);
+      k = std::max(k, std::min(k_due, k_ground));
     }
   }
   return std::min(t1, k * dt);

@@ -344,3 +344,53 @@ TEST_CASE("steps longer than the coast step only while no body is kicked and no 
   MESSAGE("the step with the host's load: " << pushed.time_s() - t_long << " s");
   CHECK(pushed.time_s() - t_long <= coast * (1.0 + 1e-9));
 }
+
+TEST_CASE("a body falling to the ground is found within a coast step when the steps are long") {
+  // two payloads on a suborbital path, 3 km apart and at rest relative to each other, the upper
+  // stage alone on its orbit without an AOCS: every body is moved by gravity alone and the run
+  // steps from one due check to the next, but never farther than a body could fall to the
+  // ground (its height, its inward speed, the gravity at the surface), so the impact is found
+  // at the same time as with every coast grid time (the all-pairs run, which takes them all)
+  std::string payloads;
+  for (int i = 0; i < 2; ++i)
+    payloads += std::string(i ? "," : "") + R"({"name": "faller_)" + std::to_string(i) +
+                R"(", "mass_kg": 12, "moi_kgm2": [0.3, 0.35, 0.25],
+        "shapes": [{"type": "box", "size_m": [0.4, 0.4, 0.5]}],
+        "initial_lvlh": {"pos_m": [0, )" + std::to_string(3000 * i) +
+                R"(, 2000], "vel_mps": [-150, 0, 120], "rate_body_dps": [0, 0, 0]}})";
+  const std::string text = R"({"schema_version": 1, "name": "falling",
+    "simulation": {"t_end_s": 3000, "output_dt_s": 600, "step": {"coast_dt_s": 1.0},
+                   "environment": {"gravity_model": "j2"}},
+    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
+      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
+      "initial": {"orbit": {"altitude_m": 300000, "eccentricity": 0,
+                            "inclination_deg": 51.6, "raan_deg": 0, "arg_latitude_deg": 0},
+                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
+                  "rate_body_dps": [0, 0, 0]}},
+    "payloads": [)" + payloads + "]}";
+  const LoadResult r = load_scenario_text(text);
+  for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
+  REQUIRE(r.ok());
+  const auto impact = [&](const SimulationOptions& o, std::int64_t& steps) {
+    Simulation sim(r.scenario, o);
+    double t = -1.0;
+    try {
+      sim.run_to_end();
+    } catch (const NumericalFailure& e) {
+      t = e.t_s();
+    }
+    steps = sim.steps_taken();
+    return t;
+  };
+  SimulationOptions every;
+  every.all_pairs_every_update = true;
+  std::int64_t steps_cal = 0, steps_all = 0;
+  const double t_cal = impact(SimulationOptions{}, steps_cal);
+  const double t_all = impact(every, steps_all);
+  MESSAGE("impact at " << t_cal << " s in " << steps_cal << " steps; every grid time: " << t_all
+                       << " s in " << steps_all << " steps");
+  REQUIRE(t_all > 0.0);
+  CHECK(t_cal == t_all);
+  // (the case is not vacuous: the calendar's run took longer steps)
+  CHECK(steps_cal < steps_all);
+}
