@@ -106,11 +106,17 @@ void set_placement(BodySlot& slot, const Placement& p) {
 
 namespace {
 
-BodyKinematics translation_kinematics(const SimData& d, int b, const Vec3* group_rate_eci) {
+// (into k: the fields of the attitude, unread while k.attitude is false, are left as they are)
+void translation_kinematics(const SimData& d, int b, const Vec3* group_rate_eci,
+                            BodyKinematics& k) {
   const BodySlot& slot = d.bodies[b];
   const Group& g = d.groups[static_cast<size_t>(slot.group)];
-  BodyKinematics k;
+  if (slot.alone && std::isnan(g.attitude_due_s)) {
+    k = body_kinematics(d, b, g.state);
+    return;
+  }
   k.attitude = false;
+  k.drift_free = false;
   k.free = b != 0 && d.payloads[b].phase == PayloadPhase::kFree;
   k.t_free_s = b == 0 ? 0.0 : d.payloads[b].result.t_free_s;
   if (!slot.alone) {
@@ -123,23 +129,29 @@ BodyKinematics translation_kinematics(const SimData& d, int b, const Vec3* group
       riding_cog(d, slot, gs, k.cog_m, k.vel_mps);
     k.group = slot.group;
     k.in_group_quat = slot.in_group.quat_child_to_parent;
-    return k;
+    return;
   }
-  if (std::isnan(g.attitude_due_s)) return body_kinematics(d, b, g.state);
   // a free body alone in its group: its CoG is the group's, its attitude from its clock
+  k.group = -1;
   k.cog_m = g.state.pos_m;
   k.vel_mps = g.state.vel_mps;
-  return k;
 }
 
 }  // namespace
 
 BodyKinematics body_translation_kinematics(const SimData& d, int b) {
-  return translation_kinematics(d, b, nullptr);
+  BodyKinematics k;
+  translation_kinematics(d, b, nullptr, k);
+  return k;
 }
 
-BodyKinematics body_translation_kinematics(const SimData& d, int b, const Vec3& group_rate_eci) {
-  return translation_kinematics(d, b, &group_rate_eci);
+void body_translation_kinematics(const SimData& d, int b, const Vec3& group_rate_eci,
+                                 BodyKinematics& k) {
+  translation_kinematics(d, b, &group_rate_eci, k);
+}
+
+void body_translation_kinematics(const SimData& d, int b, BodyKinematics& k) {
+  translation_kinematics(d, b, nullptr, k);
 }
 
 void complete_kinematics(const SimData& d, int b, double t, BodyKinematics& k) {

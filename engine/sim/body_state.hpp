@@ -31,10 +31,13 @@ void complete_group_states(const SimData& d);
 /// A free body's kinematics for the clearance checks without its attitude (quat, origin_m,
 /// rate_eci_radps left as they are; its group's attitude is due), else body_kinematics.
 BodyKinematics body_translation_kinematics(const SimData& d, int body);
-/// The same with the angular velocity of the body's group in ECI axes given (its quaternion
-/// applied to its body rate, as body_translation_kinematics computes it), for a loop over many
-/// bodies riding in one group.
-BodyKinematics body_translation_kinematics(const SimData& d, int body, const Vec3& group_rate_eci);
+/// The same into k, whose fields of the attitude (unread while k.attitude is false) are then
+/// left as they are; with the angular velocity of the body's group in ECI axes given (its
+/// quaternion applied to its body rate, as body_translation_kinematics computes it), for a loop
+/// over many bodies riding in one group.
+void body_translation_kinematics(const SimData& d, int body, BodyKinematics& k);
+void body_translation_kinematics(const SimData& d, int body, const Vec3& group_rate_eci,
+                                 BodyKinematics& k);
 /// Places body b in its group at p (its own mass set): in_group and cog_in_group_m.
 void set_placement(BodySlot& slot, const Placement& p);
 /// The rest of a body's kinematics at t_s from its group's clock (its attitude at t_s).

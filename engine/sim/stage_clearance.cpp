@@ -115,14 +115,14 @@ void fill_bodies(const SimModel& m, const SimData& d, std::vector<BodyKinematics
   for (int b = 0; b < n; ++b) {
     const BodySlot& slot = d.bodies[static_cast<size_t>(b)];
     if (slot.alone) {
-      k[b] = body_translation_kinematics(d, b);
+      body_translation_kinematics(d, b, k[b]);
     } else {
       if (slot.group != rate_group) {
         const RigidState& gs = group_state(d, slot.group);
         group_rate = gs.quat_body_to_eci * gs.rate_body_radps;
         rate_group = slot.group;
       }
-      k[b] = body_translation_kinematics(d, b, group_rate);
+      body_translation_kinematics(d, b, group_rate, k[b]);
     }
     if (!gravity_only || !(k[b].free || b == 0)) continue;
     const size_t gi = static_cast<size_t>(d.bodies[b].group);
