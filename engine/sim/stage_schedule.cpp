@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "environment/ground.hpp"
 #include "sim/stages.hpp"
@@ -72,9 +73,13 @@ double next_stop_time(const SimModel& m, const SimData& d, const OdeWorld& w, do
   if (d.clearance.all_drift_free() && !m.options.host_driven && !host_load()) {
     const double due = d.clearance.next_due_s();
     if (due > k * dt) {
-      double k_due = std::ceil(due / dt);
-      while (k_due * dt < due) k_due += 1.0;
-      while ((k_due - 1.0) * dt >= due) k_due -= 1.0;
+      // (no check scheduled at all: the other stops end the step)
+      double k_due = std::numeric_limits<double>::infinity();
+      if (std::isfinite(due)) {
+        k_due = std::ceil(due / dt);
+        while (k_due * dt < due) k_due += 1.0;
+        while ((k_due - 1.0) * dt >= due) k_due -= 1.0;
+      }
       // (and no farther than a body could fall to the ground: its impact is found within a
       // coast step, as with every grid time)
       const double k_ground = std::floor((d.t_s + time_to_ground_s(m, d)) / dt);

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 using namespace mast;
@@ -130,4 +131,40 @@ TEST_CASE("the far pairs' heap: rescheduled in place, due exactly when their lat
     }
   }
   CHECK(compared > 1000);
+}
+
+TEST_CASE("the earliest check due: before the first update, near pairs, far ones, none") {
+  // (the run steps to the first grid time at or after it when every body is moved by gravity
+  // alone: -infinity means the next update, +infinity that nothing is scheduled)
+  PairSchedule s;
+  s.reset(4);  // 6 pairs
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(s.next_due_s() == -inf);
+  std::vector<Vec3> pos(4, Vec3::Zero()), vel(4, Vec3::Zero());
+  std::vector<char> free(4, PairSchedule::kDriftFree);
+  std::vector<int> due;
+  s.collect_due(0.0, pos, vel, free, false, due);
+  REQUIRE(due.size() == 6);
+  // nothing scheduled yet (the pairs due were not rescheduled): none due
+  CHECK(s.next_due_s() == inf);
+  for (int p = 0; p < 6; ++p) s.schedule(p, 0.0, 30.0 + p, false);
+  CHECK(s.next_due_s() == 30.0);
+  // a near pair: the next update
+  s.schedule(4, 0.0, 0.0, false);
+  CHECK(s.next_due_s() == -inf);
+  s.collect_due(1.0, pos, vel, free, false, due);
+  CHECK(due == std::vector<int>{4});
+  s.schedule(4, 1.0, 50.0, false);
+  CHECK(s.next_due_s() == 30.0);
+  // bodies moved by gravity alone are never kicked for their velocity: a large one changes
+  // nothing
+  for (Vec3& v : vel) v = Vec3(100.0, 0.0, 0.0);
+  s.collect_due(2.0, pos, vel, free, false, due);
+  CHECK(due.empty());
+  CHECK(s.kicks() == 4);
+  // a re-centred frame (restart) brings every pair at the next update
+  s.restart();
+  CHECK(s.next_due_s() == -inf);
+  s.collect_due(3.0, pos, vel, free, false, due);
+  CHECK(due.size() == 6);
 }
