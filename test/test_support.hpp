@@ -64,6 +64,35 @@ struct Rng {
 };
 
 /// A box of the given edge lengths, centred on pos_m (shape frame = body frame), m.
+/// A coast scenario's text for the clearance tests: the upper stage (1200 kg, a cylinder of
+/// radius 1 m and height 2 m, in LVLH attitude, turning at rate_z_dps about its z axis) on a
+/// circular or elliptic orbit (altitude, m; eccentricity; inclination, deg) and the payloads'
+/// JSON objects, with the gravity model given, coast steps of 1 s.
+inline std::string coast_scenario_text(const std::string& name, double t_end_s,
+                                       double output_dt_s, const std::string& gravity_model,
+                                       double altitude_m, double eccentricity,
+                                       double inclination_deg, double rate_z_dps,
+                                       const std::string& payloads) {
+  const auto num = [](double x) {
+    std::ostringstream o;
+    o.precision(17);
+    o << x;
+    return o.str();
+  };
+  return R"({"schema_version": 1, "name": ")" + name + R"(",
+    "simulation": {"t_end_s": )" + num(t_end_s) + R"(, "output_dt_s": )" + num(output_dt_s) +
+         R"(, "step": {"coast_dt_s": 1.0},
+                   "environment": {"gravity_model": ")" + gravity_model + R"("}},
+    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
+      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
+      "initial": {"orbit": {"altitude_m": )" + num(altitude_m) + R"(, "eccentricity": )" +
+         num(eccentricity) + R"(, "inclination_deg": )" + num(inclination_deg) +
+         R"(, "raan_deg": 0, "arg_latitude_deg": 0},
+                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
+                  "rate_body_dps": [0, 0, )" + num(rate_z_dps) + R"(]}},
+    "payloads": [)" + payloads + "]}";
+}
+
 inline Shape box(const Vec3& size_m, const Vec3& pos_m = Vec3::Zero()) {
   Shape s;
   s.kind = ShapeKind::kBox;

@@ -154,17 +154,11 @@ void free_clock_start(FreeClock& c, const FreeNode& n, const GravityField& g) {
 }
 
 void free_clock_restart(FreeClock& c, const FreeNode& n, const GravityField& g) {
-  std::vector<TransInterval> tr_past;
-  std::vector<RotInterval> rot_past;
-  tr_past.swap(c.tr_past);
-  rot_past.swap(c.rot_past);
-  if (c.tr.t1_s > c.tr.t0_s) tr_past.push_back(c.tr);
-  if (c.rot.t1_s > c.rot.t0_s) rot_past.push_back(c.rot);
-  const double keep_from = c.keep_from_s;
-  free_clock_start(c, n, g);
-  c.keep_from_s = keep_from;
-  c.tr_past.swap(tr_past);
-  c.rot_past.swap(rot_past);
+  // degenerate steps at n become the current ones, pushed as the next steps are
+  FreeClock at_n;
+  free_clock_start(at_n, n, g);
+  free_clock_push(c, at_n.tr);
+  free_clock_push(c, at_n.rot);
 }
 
 namespace {

@@ -110,7 +110,8 @@ struct FreeClock {
 /// Starts a clock at node n (degenerate steps there: covered only at n.t_s).
 void free_clock_start(FreeClock& c, const FreeNode& n, const GravityField& g);
 /// Restarts a running clock at node n (its state at n.t_s): the steps before n.t_s are kept
-/// (for t < n.t_s), the steps from n.t_s on are new.
+/// (for t < n.t_s, back to keep_from_s), the steps from n.t_s on are new; the step proposed
+/// next and the density samples stay.
 void free_clock_restart(FreeClock& c, const FreeNode& n, const GravityField& g);
 
 /// The clock's next translation or rotation step: the current one becomes past (a degenerate

@@ -248,16 +248,18 @@ CompoundDistance compound_distance(const std::vector<PlacedShape>& a,
         best.distance_m = std::numeric_limits<double>::quiet_NaN();
         return best;
       }
+  // parts i and j at distance d: the best so far when nearer
+  const auto take = [&best](const DistanceResult& d, int i, int j) {
+    if (!(d.distance_m < best.distance_m)) return;
+    best.distance_m = d.distance_m;
+    best.part_a = i;
+    best.part_b = j;
+    best.point_a_m = d.point_a_m;
+    best.point_b_m = d.point_b_m;
+  };
   // one part each (the usual body): the parts' distance, as the search below finds it
   if (a.size() == 1 && b.size() == 1) {
-    const DistanceResult d = shape_distance(a[0], b[0]);
-    if (d.distance_m < best.distance_m) {
-      best.distance_m = d.distance_m;
-      best.part_a = 0;
-      best.part_b = 0;
-      best.point_a_m = d.point_a_m;
-      best.point_b_m = d.point_b_m;
-    }
+    take(shape_distance(a[0], b[0]), 0, 0);
     return best;
   }
   std::vector<double> ra(a.size());
@@ -279,14 +281,7 @@ CompoundDistance compound_distance(const std::vector<PlacedShape>& a,
   for (const Pair& p : pairs) {
     // no later pair can be closer than its bounding spheres
     if (p.bound_m > best.distance_m) break;
-    const DistanceResult d = shape_distance(a[p.i], b[p.j]);
-    if (d.distance_m < best.distance_m) {
-      best.distance_m = d.distance_m;
-      best.part_a = p.i;
-      best.part_b = p.j;
-      best.point_a_m = d.point_a_m;
-      best.point_b_m = d.point_b_m;
-    }
+    take(shape_distance(a[p.i], b[p.j]), p.i, p.j);
   }
   return best;
 }

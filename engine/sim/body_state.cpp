@@ -139,12 +139,6 @@ void translation_kinematics(const SimData& d, int b, const Vec3* group_rate_eci,
 
 }  // namespace
 
-BodyKinematics body_translation_kinematics(const SimData& d, int b) {
-  BodyKinematics k;
-  translation_kinematics(d, b, nullptr, k);
-  return k;
-}
-
 void body_translation_kinematics(const SimData& d, int b, const Vec3& group_rate_eci,
                                  BodyKinematics& k) {
   translation_kinematics(d, b, &group_rate_eci, k);

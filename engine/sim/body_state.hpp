@@ -28,12 +28,10 @@ Vec3 world_point_velocity(const Group& g, const Vec3& point_group_m);
 const RigidState& group_state(const SimData& d, int gi);
 /// Fills in the attitude of every such group (before a reader that takes Group::state as it is).
 void complete_group_states(const SimData& d);
-/// A free body's kinematics for the clearance checks without its attitude (quat, origin_m,
-/// rate_eci_radps left as they are; its group's attitude is due), else body_kinematics.
-BodyKinematics body_translation_kinematics(const SimData& d, int body);
-/// The same into k, whose fields of the attitude (unread while k.attitude is false) are then
-/// left as they are; with the angular velocity of the body's group in ECI axes given (its
-/// quaternion applied to its body rate, as body_translation_kinematics computes it), for a loop
+/// A body's kinematics for the clearance checks into k: a free body on its own clock or one
+/// riding in a group without its attitude (k.attitude false: quat, origin_m, rate_eci_radps
+/// left as they are, unread until filled in), else body_kinematics; with the angular velocity
+/// of the body's group in ECI axes given (its quaternion applied to its body rate), for a loop
 /// over many bodies riding in one group.
 void body_translation_kinematics(const SimData& d, int body, BodyKinematics& k);
 void body_translation_kinematics(const SimData& d, int body, const Vec3& group_rate_eci,

@@ -150,14 +150,18 @@ std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>&
   std::vector<int> touched;
   safe_step_s_ = std::numeric_limits<double>::infinity();
   const bool swept_ok = have_prev_ && k_prev_.size() == k.size() && t > t_prev_s_;
+  all_drift_free_ = false;
   if (scheduled()) {
     // the pairs due (sim/pair_schedule.hpp)
     pos_buf_.resize(k.size());
     vel_buf_.resize(k.size());
     free_buf_.resize(k.size());
-    for (size_t b = 0; b < k.size(); ++b)
-      pos_buf_[b] = k[b].cog_m, vel_buf_[b] = k[b].vel_mps,
+    all_drift_free_ = true;
+    for (size_t b = 0; b < k.size(); ++b) {
+      pos_buf_[b] = k[b].cog_m, vel_buf_[b] = k[b].vel_mps;
       free_buf_[b] = k[b].drift_free ? PairSchedule::kDriftFree : k[b].free ? 1 : 0;
+      all_drift_free_ = all_drift_free_ && k[b].drift_free;
+    }
 
     schedule_.set_tidal_rate(tidal_per_s2_);
     schedule_.collect_due(t, pos_buf_, vel_buf_, free_buf_, output_time, due_);
@@ -173,8 +177,6 @@ std::vector<int> ClearanceMonitor::update(double t, std::vector<BodyKinematics>&
       if (!(again && p.active && p.t_checked_s == t))
         check_pair(i, t, k, refine, ref_pos, swept_ok, touched);
     }
-  all_drift_free_ = scheduled();
-  for (const BodyKinematics& kb : k) all_drift_free_ = all_drift_free_ && kb.drift_free;
   // (k is the caller's to refill: it takes the previous call's bodies in exchange)
   k_prev_.swap(k);
   t_prev_s_ = t;
@@ -298,37 +300,32 @@ void ClearanceMonitor::schedule_pair(int i, double t, const std::vector<BodyKine
   };
   Drift drifts[5];
   int n_drifts = 0;
-  const bool drift_free = ka.drift_free && kb.drift_free;
-  if (drift_free) {
+  // the gravity gradient's bound for two points falling freely, d0 apart and parting at most at
+  // c0, on top of e0: over each horizon T (G T^2 <= 1/4) they stay within D = (d0 + c0 T) /
+  // (1 - G T^2), so their velocities part by at most G D T (within the bound's span); farther
+  // apart, by each one's own gravity, 2 mu / R^2 T
+  const auto gravity_drifts = [&](double e0, double d0, double c0) {
     const double grad = gradient_per_s2_;
     for (double horizon : {10.0, 30.0, 100.0, 190.0, 600.0}) {
-      // (within the bound's validity: the pair within kDriftFreeSpan_m of each other)
       if (grad * horizon * horizon > 0.25) break;
-      const double span = (dc + (v + g2) * horizon) / (1.0 - grad * horizon * horizon);
+      const double span = (d0 + c0 * horizon) / (1.0 - grad * horizon * horizon);
       if (span > drift_free_span_m_) break;
-      drifts[n_drifts++] = {grad * span * horizon, horizon};
-    }
-    // (too far apart for the gradient's bound: each body's own gravity bounds the drift)
-    if (n_drifts == 0)
-      for (double horizon : {10.0, 100.0}) drifts[n_drifts++] = {2.0 * gravity_mps2_ * horizon, horizon};
-  } else if (ka.drift_free || kb.drift_free) {
-    // one body moved by gravity alone (f), the other not (o): o's velocity within 2 slack_o
-    // of the checked one until o is kicked; f's (relative to the reference point, which falls
-    // freely too) drifts by at most G D_f T over a horizon T, D_f = (|x_f| + |v_f| T) /
-    // (1 - G T^2) bounding f's distance from the reference point (beyond 0.87 R: 2 mu / R^2 T,
-    // the two gravities); a kick of f does not bring the pair
-    const BodyKinematics& kf = ka.drift_free ? ka : kb;
-    const double e_o = 2.0 * schedule_.slack_mps(ka.drift_free ? p.b : p.a);
-    const double grad = gradient_per_s2_, xf = kf.cog_m.norm(), vf = kf.vel_mps.norm();
-    for (double horizon : {10.0, 30.0, 100.0, 190.0, 600.0}) {
-      if (grad * horizon * horizon > 0.25) break;
-      const double span = (xf + vf * horizon) / (1.0 - grad * horizon * horizon);
-      if (span > drift_free_span_m_) break;
-      drifts[n_drifts++] = {e_o + grad * span * horizon, horizon};
+      drifts[n_drifts++] = {e0 + grad * span * horizon, horizon};
     }
     if (n_drifts == 0)
       for (double horizon : {10.0, 100.0})
-        drifts[n_drifts++] = {e_o + 2.0 * gravity_mps2_ * horizon, horizon};
+        drifts[n_drifts++] = {e0 + 2.0 * gravity_mps2_ * horizon, horizon};
+  };
+  if (ka.drift_free && kb.drift_free) {
+    // two bodies moved by gravity alone: the gradient between them
+    gravity_drifts(0.0, dc, v + g2);
+  } else if (ka.drift_free || kb.drift_free) {
+    // one body moved by gravity alone (f), the other not (o): o's velocity within 2 slack_o
+    // of the checked one until o is kicked; f's drifts from the reference point's (which falls
+    // freely too, |x_f| away); a kick of f does not bring the pair
+    const BodyKinematics& kf = ka.drift_free ? ka : kb;
+    gravity_drifts(2.0 * schedule_.slack_mps(ka.drift_free ? p.b : p.a), kf.cog_m.norm(),
+                   kf.vel_mps.norm());
   } else {
     drifts[n_drifts++] = {2.0 * (schedule_.slack_mps(p.a) + schedule_.slack_mps(p.b)),
                           std::numeric_limits<double>::infinity()};

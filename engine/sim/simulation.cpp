@@ -14,6 +14,13 @@ namespace mast {
 
 namespace {
 
+// runs f when the scope is left, by any way out
+template <typename F>
+struct OnExit {
+  F f;
+  ~OnExit() { f(); }
+};
+
 // the scenario obeys every rule of validate() (the loader, the draws and --t-end apply them;
 // a scenario built in code is checked here)
 const std::shared_ptr<const Scenario>& checked(const std::shared_ptr<const Scenario>& sc) {
@@ -116,10 +123,7 @@ void Simulation::step() {
 
 void Simulation::advance_to(double t_s) {
   // (on every way out, a numerical failure's too)
-  struct Settle {
-    Simulation& sim;
-    ~Settle() { sim.settle(); }
-  } settle_on_exit{*this};
+  const OnExit settle_on_exit{[this] { settle(); }};
   const double t_end = scenario_->sim.t_end_s;
   double target = std::min(t_s, t_end);
   if (options_.host_driven) target = std::min(target, data_.host.t1_s);
@@ -216,10 +220,7 @@ void Simulation::look_ahead_to(double t_s) {
 }
 
 void Simulation::commit_look_ahead() {
-  struct Settle {
-    Simulation& sim;
-    ~Settle() { sim.settle(); }
-  } settle_on_exit{*this};
+  const OnExit settle_on_exit{[this] { settle(); }};
   if (!ahead_) return;
   const double t = ahead_t_s_;
   ahead_ = false;

@@ -13,7 +13,6 @@
 
 namespace mast {
 
-
 void check_rotation(const std::string& who, double t_s, bool quat_finite,
                     const Vec3& rate_body_radps) {
   const bool finite = quat_finite && rate_body_radps.allFinite();

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
 #include <string>
 
 #include "environment/atmosphere.hpp"
@@ -136,14 +135,7 @@ void advance_own_clock(const SimModel& m, SimData& d, int gi, double t0, double 
   if (!host.force_eci_n.isZero(0.0) || !host.torque_body_nm.isZero(0.0)) {
     // a host's load over this step: the clock restarts at t0 with steps ending at t1
     const FreeNode n = free_clock_state(c, t0);
-    const double h_next = c.h_next_s;
-    const int rho_n = c.rho_n;
-    double rt[3], rr[3];
-    for (int k = 0; k < 3; ++k) rt[k] = c.rho_t_s[k], rr[k] = c.rho_kgpm3[k];
     free_clock_restart(c, n, m.scenario.sim.gravity);
-    c.h_next_s = h_next;
-    c.rho_n = rho_n;
-    for (int k = 0; k < 3; ++k) c.rho_t_s[k] = rt[k], c.rho_kgpm3[k] = rr[k];
     translation_steps(m, d, g, t1, t1, host.force_eci_n);
     rotation_steps(m, d, g, t1, t1, n.quat_body_to_eci.conjugate() * host.torque_body_nm);
   }

@@ -471,16 +471,8 @@ TEST_CASE("the pairs' calendar for bodies moved by gravity alone gives the all-p
                   vel[i][1], vel[i][2], i % 3);
     payloads += buf;
   }
-  const std::string text = R"({"schema_version": 1, "name": "gravity_only",
-    "simulation": {"t_end_s": 6000, "output_dt_s": 60, "step": {"coast_dt_s": 1.0},
-                   "environment": {"gravity_model": "j3"}},
-    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
-      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
-      "initial": {"orbit": {"altitude_m": 700000, "eccentricity": 0.01,
-                            "inclination_deg": 98, "raan_deg": 0, "arg_latitude_deg": 0},
-                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
-                  "rate_body_dps": [0, 0, 0.2]}},
-    "payloads": [)" + payloads + "]}";
+  const std::string text =
+      test::coast_scenario_text("gravity_only", 6000, 60, "j3", 700000, 0.01, 98, 0.2, payloads);
   const LoadResult r = load_scenario_text(text);
   for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
   REQUIRE(r.ok());
@@ -503,19 +495,12 @@ TEST_CASE("a body moved by gravity alone and the upper stage: the pair's bound w
   // payload's own drift from the reference point over a horizon of at most 190 s, G D_f T
   // (sim/pair_schedule.hpp). The calendar's verdicts are the all-pairs ones, and the pass is
   // found (the pair starts beyond its zone, the report distance of 50 m).
-  const std::string text = R"({"schema_version": 1, "name": "gravity_and_stage",
-    "simulation": {"t_end_s": 3000, "output_dt_s": 60, "step": {"coast_dt_s": 1.0},
-                   "environment": {"gravity_model": "j3"}},
-    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
-      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
-      "initial": {"orbit": {"altitude_m": 700000, "eccentricity": 0.001,
-                            "inclination_deg": 98, "raan_deg": 0, "arg_latitude_deg": 0},
-                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
-                  "rate_body_dps": [0, 0, 0.2]}},
-    "payloads": [{"name": "sat", "mass_kg": 12, "moi_kgm2": [0.3, 0.35, 0.25],
+  const std::string payloads = R"({"name": "sat", "mass_kg": 12, "moi_kgm2": [0.3, 0.35, 0.25],
         "shapes": [{"type": "box", "size_m": [0.4, 0.4, 0.5]}],
         "initial_lvlh": {"pos_m": [4, 150, 0], "vel_mps": [0, 0, 0],
-                         "rate_body_dps": [1, 1, 0.5]}}]})";
+                         "rate_body_dps": [1, 1, 0.5]}})";
+  const std::string text =
+      test::coast_scenario_text("gravity_and_stage", 3000, 60, "j3", 700000, 0.001, 98, 0.2, payloads);
   const LoadResult r = load_scenario_text(text);
   for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
   REQUIRE(r.ok());

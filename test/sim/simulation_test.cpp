@@ -358,16 +358,8 @@ TEST_CASE("a body falling to the ground is found within a coast step when the st
         "shapes": [{"type": "box", "size_m": [0.4, 0.4, 0.5]}],
         "initial_lvlh": {"pos_m": [0, )" + std::to_string(3000 * i) +
                 R"(, 2000], "vel_mps": [-150, 0, 120], "rate_body_dps": [0, 0, 0]}})";
-  const std::string text = R"({"schema_version": 1, "name": "falling",
-    "simulation": {"t_end_s": 3000, "output_dt_s": 600, "step": {"coast_dt_s": 1.0},
-                   "environment": {"gravity_model": "j2"}},
-    "upper_stage": {"name": "upper_stage", "mass_kg": 1200, "moi_kgm2": [1500, 1550, 1200],
-      "shapes": [{"type": "cylinder", "radius_m": 1.0, "height_m": 2.0}],
-      "initial": {"orbit": {"altitude_m": 300000, "eccentricity": 0,
-                            "inclination_deg": 51.6, "raan_deg": 0, "arg_latitude_deg": 0},
-                  "attitude": {"frame": "lvlh", "quat_body_to_frame_wxyz": [1, 0, 0, 0]},
-                  "rate_body_dps": [0, 0, 0]}},
-    "payloads": [)" + payloads + "]}";
+  const std::string text =
+      test::coast_scenario_text("falling", 3000, 600, "j2", 300000, 0, 51.6, 0, payloads);
   const LoadResult r = load_scenario_text(text);
   for (const Diagnostic& e : r.errors) MESSAGE(e.path << ": " << e.message);
   REQUIRE(r.ok());
